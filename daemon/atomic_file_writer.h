@@ -1,0 +1,15 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace wsdf {
+
+/// Writes `contents` to `path` so that a reader never sees a half-written file: the bytes go to a temporary
+/// file in the same directory, are flushed to disk (fsync), and the temporary is renamed over `path`.
+/// On failure the temporary is removed, `path` is left as it was, and `*error` says what failed.
+/// Thread-safe for distinct paths.
+bool WriteFileAtomically(const std::filesystem::path& path, std::string_view contents, std::string* error);
+
+}  // namespace wsdf

@@ -1,0 +1,96 @@
+#include "daemon/yaml_fields.h"
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+namespace wsdf {
+namespace {
+
+template <typename T>
+bool Convert(const YAML::Node& node, T* value) {
+  if (!node.IsScalar()) return false;
+  try {
+    *value = node.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+YamlFields::YamlFields(const YAML::Node& node, std::string path, std::vector<std::string>* errors)
+    : node_(node), path_(std::move(path)), errors_(errors) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    errors_->push_back((path_.empty() ? std::string("the document") : path_) + ": expected a mapping");
+    node_ = YAML::Node();
+  }
+}
+
+std::optional<YAML::Node> YamlFields::Take(const std::string& key) {
+  used_.insert(key);
+  if (!node_.IsMap()) return std::nullopt;
+  const YAML::Node child = node_[key];
+  if (!child.IsDefined() || child.IsNull()) return std::nullopt;
+  return child;
+}
+
+void YamlFields::Error(const std::string& key, const std::string& message) {
+  errors_->push_back(KeyPath(key) + ": " + message);
+}
+
+void YamlFields::Read(const std::string& key, double* value) {
+  const std::optional<YAML::Node> node = Take(key);
+  if (!node) return;
+  double parsed = 0.0;
+  if (!Convert(*node, &parsed) || !std::isfinite(parsed)) return Error(key, "expected a finite number");
+  *value = parsed;
+}
+
+void YamlFields::Read(const std::string& key, int* value) {
+  const std::optional<YAML::Node> node = Take(key);
+  if (!node) return;
+  if (!Convert(*node, value)) Error(key, "expected an integer");
+}
+
+void YamlFields::Read(const std::string& key, bool* value) {
+  const std::optional<YAML::Node> node = Take(key);
+  if (!node) return;
+  if (!Convert(*node, value)) Error(key, "expected true or false");
+}
+
+void YamlFields::Read(const std::string& key, std::string* value) {
+  const std::optional<YAML::Node> node = Take(key);
+  if (!node) return;
+  if (!Convert(*node, value)) Error(key, "expected a string");
+}
+
+void YamlFields::ReadDegrees(const std::string& key, double* value_rad) {
+  if (!node_.IsMap() || !node_[key].IsDefined() || node_[key].IsNull()) {
+    used_.insert(key);
+    return;
+  }
+  double degrees = 0.0;
+  Read(key, &degrees);
+  *value_rad = degrees * std::numbers::pi / 180.0;
+}
+
+YamlFields YamlFields::Child(const std::string& key) {
+  const std::optional<YAML::Node> node = Take(key);
+  return YamlFields(node.value_or(YAML::Node()), KeyPath(key), errors_);
+}
+
+void YamlFields::Finish() {
+  if (!node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    std::string key;
+    if (!Convert(entry.first, &key)) {
+      errors_->push_back(path_ + ": a key that is not a string");
+      continue;
+    }
+    if (used_.count(key) == 0) errors_->push_back(KeyPath(key) + ": unknown key");
+  }
+}
+
+}  // namespace wsdf

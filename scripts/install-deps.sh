@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every build, test and run-time dependency of wsdf-slam from Debian 12 packages.
+# Idempotent: does nothing when all packages are already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libceres-dev libboost-dev libspdlog-dev libyaml-cpp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpcap-dev nlohmann-json3-dev libcli11-dev
+  libpng-dev zlib1g-dev libsystemd-dev
+  clang libclang-rt-14-dev clang-format
+  can-utils iproute2
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "install-deps: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

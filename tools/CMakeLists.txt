@@ -1,0 +1,2 @@
+# Thin command-line programs over the libraries; one subdirectory per program.
+wsdf_add_subdirectories()

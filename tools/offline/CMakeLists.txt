@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_executable(wsdf-offline offline_main.cc offline_runner.cc progress_bar.cc)
+target_link_libraries(wsdf-offline PRIVATE wsdf_daemon_lib wsdf_drivers wsdf_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+wsdf_target_options(wsdf-offline)

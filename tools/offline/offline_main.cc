@@ -1,0 +1,158 @@
+// wsdf-offline: runs the SLAM front-end over a recorded CARMEN log as fast as possible and writes the
+// trajectory (TUM), the map (PGM + YAML for map_server, PNG with the trajectory) and a summary.
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "daemon/atomic_file_writer.h"
+#include "daemon/files/tum_trajectory_file.h"
+#include "daemon/front_end_config.h"
+#include "daemon/map_writer.h"
+#include "tools/offline/offline_runner.h"
+#include "tools/offline/progress_bar.h"
+
+namespace {
+
+double PeakRssMiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+nlohmann::json SummaryJson(const wsdf::OfflineRunReport& r, const std::string& frontend,
+                           double peak_rss_mib) {
+  const wsdf::ScanFilterStats& f = r.front_end.filter;
+  return {{"frontend", frontend},
+          {"scans", r.scans},
+          {"inserted", r.front_end.inserted},
+          {"matches_rejected", r.front_end.matches_rejected},
+          {"out_of_order", r.front_end.out_of_order},
+          {"data_duration_s", r.data_duration_s},
+          {"front_end_wall_s", r.front_end_wall_s},
+          {"real_time_factor", r.real_time_factor()},
+          {"latency_ms", {{"p50", r.latency_p50_ms}, {"p99", r.latency_p99_ms}, {"max", r.latency_max_ms}}},
+          {"peak_rss_mib", peak_rss_mib},
+          {"map_bytes", r.map_bytes},
+          {"beams",
+           {{"total", f.beams},
+            {"kept", f.kept},
+            {"non_finite", f.non_finite},
+            {"negative", f.negative},
+            {"too_short", f.too_short},
+            {"no_return", f.no_return},
+            {"too_long", f.too_long}}}};
+}
+
+void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, double peak_rss_mib) {
+  const wsdf::ScanFilterStats& f = r.front_end.filter;
+  std::printf("frontend          %s\n", frontend.c_str());
+  std::printf("scans             %zu (inserted %zu, matches rejected %zu, out of order %zu)\n", r.scans,
+              r.front_end.inserted, r.front_end.matches_rejected, r.front_end.out_of_order);
+  std::printf(
+      "beams             %zu kept of %zu (non-finite %zu, negative %zu, too short %zu, no return %zu, "
+      "too long %zu)\n",
+      f.kept, f.beams, f.non_finite, f.negative, f.too_short, f.no_return, f.too_long);
+  std::printf("data duration     %.3f s\n", r.data_duration_s);
+  std::printf("front-end wall    %.3f s  (real-time factor %.1fx)\n", r.front_end_wall_s,
+              r.real_time_factor());
+  std::printf("latency per scan  p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", r.latency_p50_ms, r.latency_p99_ms,
+              r.latency_max_ms);
+  std::printf("map memory        %.2f MiB (pyramid), peak RSS %.1f MiB\n",
+              static_cast<double>(r.map_bytes) / (1024.0 * 1024.0), peak_rss_mib);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wsdf-offline: run the wsdf-slam front-end over a CARMEN log"};
+  std::string log_path, frontend = "wsdf-lm", config_path, trajectory_path, map_prefix, summary_json,
+                        odometry_mode = "auto";
+  bool no_odometry = false, print_poses = false;
+  std::size_t max_scans = std::numeric_limits<std::size_t>::max();
+  app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--frontend", frontend, "front-end: wsdf-lm (the paper's) or hector-gn (baseline)")
+      ->check(CLI::IsMember({"wsdf-lm", "hector-gn"}));
+  app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
+  app.add_option("--config", config_path, "YAML configuration (front_end section)")->check(CLI::ExistingFile);
+  app.add_option("--trajectory", trajectory_path, "output trajectory, TUM format")->required();
+  app.add_option("--map", map_prefix, "output map prefix: PREFIX.pgm, PREFIX.yaml, PREFIX.png")->required();
+  app.add_option("--odometry-source", odometry_mode, "auto, laser (FLASER triple), odom (ODOM lines) or none")
+      ->check(CLI::IsMember({"auto", "laser", "odom", "none"}));
+  app.add_option("--max-scans", max_scans, "process at most this many scans");
+  app.add_option("--summary-json", summary_json, "also write the summary as JSON");
+  app.add_flag("--print-poses", print_poses, "print every pose (stamp x y yaw_deg) as it is estimated");
+  CLI11_PARSE(app, argc, argv);
+
+  wsdf::FrontEndOptions options;
+  if (!config_path.empty()) {
+    const auto errors = wsdf::LoadFrontEndOptionsFile(config_path, {}, &options);
+    for (const std::string& error : errors) std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+    if (!errors.empty()) return 2;
+  }
+  if (app.count("--frontend") > 0 || config_path.empty()) wsdf::ParseFrontEndKind(frontend, &options.kind);
+  if (no_odometry) options.use_odometry = false;
+  if (const std::string error = options.Validate(); !error.empty()) {
+    std::fprintf(stderr, "wsdf-offline: invalid options: %s\n", error.c_str());
+    return 2;
+  }
+
+  wsdf::carmen::CarmenLog log;
+  try {
+    wsdf::carmen::CarmenReaderOptions reader_options;
+    reader_options.odometry = *wsdf::carmen::ParseCarmenOdometryMode(odometry_mode);
+    log = wsdf::carmen::ReadCarmenLog(log_path, reader_options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wsdf-offline: %s\n", e.what());
+    return 2;
+  }
+  if (log.scans.empty()) {
+    std::fprintf(stderr, "wsdf-offline: %s: no laser scans in the log\n", log_path.c_str());
+    return 2;
+  }
+
+  wsdf::OfflineRunner runner(options, max_scans);
+  {
+    wsdf::ProgressBar progress(stderr, std::min(log.scans.size(), max_scans));
+    runner.Run(log, [&](std::size_t done, std::size_t, const wsdf::FrontEndResult& result) {
+      progress.Update(done);
+      if (print_poses) {
+        std::printf("pose %.6f %.4f %.4f %.3f\n", wsdf::ToSeconds(result.stamp), result.T_map_base.x(),
+                    result.T_map_base.y(), result.T_map_base.yaw() * 180.0 / std::numbers::pi);
+      }
+    });
+  }
+
+  std::string error;
+  if (!wsdf::WriteTumTrajectory(trajectory_path, runner.trajectory(), &error)) {
+    std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+    return 1;
+  }
+  std::vector<wsdf::Pose2D> poses;
+  for (const wsdf::StampedPose2D& p : runner.trajectory()) poses.push_back(p.pose);
+  if (!wsdf::WriteMapFiles(runner.RenderMap(log), poses, map_prefix, &error)) {
+    std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+    return 1;
+  }
+  const double peak_rss_mib = PeakRssMiB();
+  const std::string kind(wsdf::ToString(options.kind));
+  PrintSummary(runner.report(), kind, peak_rss_mib);
+  std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
+  if (!summary_json.empty() &&
+      !wsdf::WriteFileAtomically(summary_json,
+                                 SummaryJson(runner.report(), kind, peak_rss_mib).dump(2) + "\n", &error)) {
+    std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+    return 1;
+  }
+  return 0;
+}
