@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -61,12 +62,15 @@ ScanMatchResult LevenbergMarquardtScanMatcher::Match(const ScanResidualField& fi
       break;
     }
     const Pose2D candidate = ApplyStep(result.T_map_sensor, step);
-    const double candidate_cost = ScanCost(field, points_sensor, candidate, options_.loss);
+    // The normal equations at the candidate carry its cost; one pass over the points serves both the gain
+    // ratio and, if the step is accepted, the next iteration.
+    ScanNormalEquations candidate_eq =
+        BuildScanNormalEquations(field, points_sensor, candidate, options_.loss);
     const double predicted_decrease = 0.5 * step.dot(damping.mu() * step - eq.g);
-    const double gain_ratio = (eq.cost - candidate_cost) / predicted_decrease;
+    const double gain_ratio = (eq.cost - candidate_eq.cost) / predicted_decrease;
     if (predicted_decrease > 0.0 && gain_ratio > 0.0) {
       result.T_map_sensor = candidate;
-      eq = BuildScanNormalEquations(field, points_sensor, candidate, options_.loss);
+      eq = std::move(candidate_eq);
       damping.Accept(gain_ratio);
     } else {
       damping.Reject();

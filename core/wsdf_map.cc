@@ -5,7 +5,6 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -19,23 +18,10 @@ std::int64_t CellKey(const Eigen::Vector2i& cell) {
                                    static_cast<std::uint32_t>(cell.y()));
 }
 
-// The scan points that fall into one cell: a range of the points sorted by cell.
-struct HitCell {
-  Eigen::Vector2i cell;
-  std::size_t begin = 0;
-  std::size_t end = 0;
-};
-
 // The surface near one hit cell, and the weight its updates carry.
 struct SurfaceLine {
   Line2D line;
   double weight = 0.0;
-};
-
-// For every cell to update, the nearest hit cell of this scan (its line is the one used).
-struct UpdateCandidate {
-  int squared_offset_cells = 0;
-  std::size_t line_index = 0;
 };
 
 std::vector<Eigen::Vector2i> OffsetsWithinRadius(int radius_cells) {
@@ -84,12 +70,14 @@ WsdfIntegrationStats WsdfMap::Integrate(std::span<const Eigen::Vector2d> points_
   for (std::size_t i = 0; i < points_map.size(); ++i)
     keyed[i] = {CellKey(geometry_.CellOf(points_map[i])), i};
   std::sort(keyed.begin(), keyed.end());
-  std::vector<HitCell> hits;
-  std::unordered_map<std::int64_t, std::size_t> hit_of_key;
+  std::vector<HitCell>& hits = scratch_hits_;
+  hits.clear();
+  CellHashTable<std::size_t>& hit_of_cell = scratch_hit_of_cell_;
+  hit_of_cell.Reset(points_map.size());
   for (std::size_t i = 0; i < keyed.size(); ++i) {
     if (i == 0 || keyed[i].first != keyed[i - 1].first) {
-      hit_of_key.emplace(keyed[i].first, hits.size());
       hits.push_back({geometry_.CellOf(points_map[keyed[i].second]), i, i});
+      hit_of_cell.TryEmplace(hits.back().cell, hits.size() - 1);
     }
     hits.back().end = i + 1;
   }
@@ -115,9 +103,9 @@ WsdfIntegrationStats WsdfMap::Integrate(std::span<const Eigen::Vector2d> points_
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if (dx == 0 && dy == 0) continue;
-          const auto it = hit_of_key.find(CellKey(hits[h].cell + Eigen::Vector2i(dx, dy)));
-          if (it == hit_of_key.end()) continue;
-          for (std::size_t i = hits[it->second].begin; i < hits[it->second].end; ++i) {
+          const std::size_t* neighbour = hit_of_cell.Find(hits[h].cell + Eigen::Vector2i(dx, dy));
+          if (neighbour == nullptr) continue;
+          for (std::size_t i = hits[*neighbour].begin; i < hits[*neighbour].end; ++i) {
             fit_points.push_back(points_map[keyed[i].second]);
           }
         }
@@ -138,25 +126,22 @@ WsdfIntegrationStats WsdfMap::Integrate(std::span<const Eigen::Vector2d> points_
   }
 
   // 3. Every cell within K of a hit takes the line of its nearest hit cell.
-  std::unordered_map<std::int64_t, UpdateCandidate> candidates;
-  candidates.reserve(hits.size() * update_offsets_.size());
+  CellHashTable<UpdateCandidate>& candidates = scratch_candidates_;
+  candidates.Reset(hits.size() * update_offsets_.size());
   for (std::size_t h = 0; h < hits.size(); ++h) {
     for (const Eigen::Vector2i& offset : update_offsets_) {
       const int squared = offset.squaredNorm();
-      auto [it, inserted] =
-          candidates.try_emplace(CellKey(hits[h].cell + offset), UpdateCandidate{squared, h});
-      if (!inserted && squared < it->second.squared_offset_cells) it->second = {squared, h};
+      auto [candidate, inserted] = candidates.TryEmplace(hits[h].cell + offset, UpdateCandidate{squared, h});
+      if (!inserted && squared < candidate->squared_offset_cells) *candidate = {squared, h};
     }
   }
 
   // 4. Merge the signed distances (eq. (2), with the r% rule).
-  for (const auto& [key, candidate] : candidates) {
-    const Eigen::Vector2i cell(static_cast<int>(key >> 32),
-                               static_cast<int>(static_cast<std::int32_t>(key & 0xffffffff)));
+  candidates.ForEach([&](const Eigen::Vector2i& cell, const UpdateCandidate& candidate) {
     const SurfaceLine& surface = lines[candidate.line_index];
     if (!(surface.weight > 0.0)) {  // beyond d_max: nothing to merge, and no tile to allocate
       ++stats.updates_skipped;
-      continue;
+      return;
     }
     const double distance_m =
         std::clamp(surface.line.SignedDistance(geometry_.CenterOf(cell)), -truncation_m_, truncation_m_);
@@ -165,7 +150,7 @@ WsdfIntegrationStats WsdfMap::Integrate(std::span<const Eigen::Vector2d> points_
     } else {
       ++stats.updates_skipped;
     }
-  }
+  });
   return stats;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/cell_hash_table.h"
 #include "core/grid_geometry.h"
 #include "core/scan_residual_field.h"
 #include "core/tiled_grid.h"
@@ -73,11 +74,27 @@ class WsdfMap final : public ScanResidualField {
   std::size_t KnownCellCount() const;
 
  private:
+  // The scan points that fall into one cell: a range of the points sorted by cell.
+  struct HitCell {
+    Eigen::Vector2i cell;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+  };
+  // For a cell to update, the nearest hit cell of this scan (its line is the one used).
+  struct UpdateCandidate {
+    int squared_offset_cells = 0;
+    std::size_t line_index = 0;
+  };
+
   WsdfMapOptions options_;
   GridGeometry geometry_;
   double truncation_m_;                          // largest |distance| an update can write: (K + 1) cells
   std::vector<Eigen::Vector2i> update_offsets_;  // cell offsets within radius K
   TiledGrid<WsdfCell> grid_;
+  // Scratch space of Integrate, kept so that a scan costs no allocation.
+  std::vector<HitCell> scratch_hits_;
+  CellHashTable<std::size_t> scratch_hit_of_cell_;
+  CellHashTable<UpdateCandidate> scratch_candidates_;
 };
 
 }  // namespace wsdf

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(front_end_benchmark front_end_benchmark.cc)
+target_link_libraries(front_end_benchmark PRIVATE wsdf_core wsdf_drivers benchmark::benchmark)
+target_compile_definitions(front_end_benchmark PRIVATE WSDF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_include_directories(front_end_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+wsdf_target_options(front_end_benchmark)

@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+add_executable(robosense_decode_bench robosense_decode_bench.cc)
+target_link_libraries(robosense_decode_bench PRIVATE wsdf_drivers benchmark::benchmark)
+target_compile_definitions(robosense_decode_bench PRIVATE WSDF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+wsdf_target_options(robosense_decode_bench)
+
+add_executable(robosense_udp_loss_bench robosense_udp_loss_bench.cc)
+target_link_libraries(robosense_udp_loss_bench PRIVATE wsdf_drivers benchmark::benchmark)
+wsdf_target_options(robosense_udp_loss_bench)

@@ -1,0 +1,85 @@
+#include "daemon/front_end_config.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace wsdf {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::IsEmpty;
+
+TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
+  FrontEndOptions options;
+  options.kind = FrontEndKind::kHectorGn;  // the file must set it back
+  options.wsdf_lm.map.resolution_m = 0.5;
+  const auto errors = LoadFrontEndOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &options);
+  ASSERT_THAT(errors, IsEmpty());
+  const FrontEndOptions defaults;
+  EXPECT_EQ(options.kind, defaults.kind);
+  EXPECT_DOUBLE_EQ(options.wsdf_lm.map.resolution_m, defaults.wsdf_lm.map.resolution_m);
+  EXPECT_EQ(options.wsdf_lm.map.update_radius_cells, defaults.wsdf_lm.map.update_radius_cells);
+  EXPECT_DOUBLE_EQ(options.wsdf_lm.map.weight.skip_ratio, defaults.wsdf_lm.map.weight.skip_ratio);
+  EXPECT_EQ(options.wsdf_lm.lm.max_iterations, defaults.wsdf_lm.lm.max_iterations);
+  EXPECT_DOUBLE_EQ(options.wsdf_lm.lm.step_tolerance, defaults.wsdf_lm.lm.step_tolerance);
+  EXPECT_NEAR(options.motion_filter.min_angle_rad, defaults.motion_filter.min_angle_rad, 1e-9);
+  EXPECT_NEAR(options.max_correction_rad, defaults.max_correction_rad, 1e-4);
+  EXPECT_NEAR(options.hector_gn.gn.max_rotation_step_rad, defaults.hector_gn.gn.max_rotation_step_rad, 1e-4);
+  EXPECT_NEAR(options.alternative_min_difference_rad, defaults.alternative_min_difference_rad, 1e-4);
+  EXPECT_EQ(options.try_alternative_predictions, defaults.try_alternative_predictions);
+}
+
+TEST(FrontEndConfig, ReadsOverridesAndAngleUnits) {
+  FrontEndOptions options;
+  const auto errors = ReadFrontEndOptions(
+      YAML::Load("kind: hector-gn\nsensor_pose: {x_m: 0.2, yaw_deg: 180}\n"
+                 "wsdf_lm: {lm: {loss: {kind: cauchy, scale: 0.05}}}\nhector_gn: {levels: 2}"),
+      &options);
+  ASSERT_THAT(errors, IsEmpty());
+  EXPECT_EQ(options.kind, FrontEndKind::kHectorGn);
+  EXPECT_DOUBLE_EQ(options.T_base_sensor.x(), 0.2);
+  EXPECT_NEAR(std::abs(options.T_base_sensor.yaw()), 3.14159265, 1e-6);
+  EXPECT_EQ(options.wsdf_lm.lm.loss.kind, RobustLoss::Kind::kCauchy);
+  EXPECT_EQ(options.hector_gn.levels, 2);
+}
+
+TEST(FrontEndConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
+  FrontEndOptions options;
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("kind: gmapping"), &options),
+              ElementsAre("front_end.kind: expected wsdf-lm or hector-gn"));
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wsdf_lm: {map: {resolutoin_m: 0.1}}"), &options),
+              ElementsAre("front_end.wsdf_lm.map.resolutoin_m: unknown key"));
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wsdf_lm: {map: {resolution_m: -1}}"), &options),
+              ElementsAre("front_end: wsdf.resolution_m must be > 0"));
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wsdf_lm: {lm: {loss: {kind: l1}}}"), &options),
+              ElementsAre("front_end.wsdf_lm.lm.loss.kind: expected none, huber or cauchy"));
+}
+
+TEST(FrontEndConfig, FileErrorsNameTheFile) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "wsdf_front_end_config_test.yaml";
+  {
+    std::ofstream out(path);
+    out << "front_end: {kind: wsdf-lm\n";  // unterminated flow mapping
+  }
+  FrontEndOptions options;
+  auto errors = LoadFrontEndOptionsFile(path.string(), {}, &options);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_THAT(errors[0], HasSubstr(path.string()));
+  {
+    std::ofstream out(path);
+    out << "front_end: {}\nbackend: {}\n";
+  }
+  errors = LoadFrontEndOptionsFile(path.string(), {}, &options);
+  EXPECT_THAT(errors, ElementsAre(path.string() + ": backend: unknown section"));
+  EXPECT_THAT(LoadFrontEndOptionsFile(path.string(), {"backend"}, &options), IsEmpty());
+  EXPECT_FALSE(LoadFrontEndOptionsFile("/nonexistent/wsdf.yaml", {}, &options).empty());
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace wsdf

@@ -1,0 +1,74 @@
+#include "daemon/yaml_fields.h"
+
+#include <numbers>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace wsdf {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::IsEmpty;
+
+TEST(YamlFields, ReadsPresentKeysAndKeepsDefaults) {
+  const YAML::Node node = YAML::Load("a: 1.5\nb: 3\nc: true\nd: text\nangle_deg: 90\nchild: {x: 2}");
+  std::vector<std::string> errors;
+  YamlFields fields(node, "root", &errors);
+  double a = 0, missing = 7;
+  int b = 0;
+  bool c = false;
+  std::string d;
+  double angle = 0;
+  fields.Read("a", &a);
+  fields.Read("b", &b);
+  fields.Read("c", &c);
+  fields.Read("d", &d);
+  fields.Read("missing", &missing);
+  fields.ReadDegrees("angle_deg", &angle);
+  YamlFields child = fields.Child("child");
+  double x = 0;
+  child.Read("x", &x);
+  child.Finish();
+  fields.Finish();
+  EXPECT_THAT(errors, IsEmpty());
+  EXPECT_DOUBLE_EQ(a, 1.5);
+  EXPECT_EQ(b, 3);
+  EXPECT_TRUE(c);
+  EXPECT_EQ(d, "text");
+  EXPECT_DOUBLE_EQ(missing, 7);
+  EXPECT_DOUBLE_EQ(angle, std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(x, 2);
+}
+
+TEST(YamlFields, ReportsWrongTypesAndUnknownKeysWithTheirPath) {
+  const YAML::Node node = YAML::Load("a: [1, 2]\nb: 2.5\nc: maybe\ntypo: 1\nchild: {y: 1}\nnan: .nan");
+  std::vector<std::string> errors;
+  YamlFields fields(node, "root", &errors);
+  double a = 0, nan_value = 0;
+  int b = 0;
+  bool c = false;
+  fields.Read("a", &a);
+  fields.Read("b", &b);
+  fields.Read("c", &c);
+  fields.Read("nan", &nan_value);
+  YamlFields child = fields.Child("child");
+  child.Finish();
+  fields.Finish();
+  EXPECT_THAT(errors, ElementsAre("root.a: expected a finite number", "root.b: expected an integer",
+                                  "root.c: expected true or false", "root.nan: expected a finite number",
+                                  "root.child.y: unknown key", "root.typo: unknown key"));
+}
+
+TEST(YamlFields, ANonMappingIsAnError) {
+  std::vector<std::string> errors;
+  YamlFields fields(YAML::Load("[1, 2]"), "root", &errors);
+  double a = 1;
+  fields.Read("a", &a);
+  fields.Finish();
+  EXPECT_THAT(errors, ElementsAre("root: expected a mapping"));
+  EXPECT_DOUBLE_EQ(a, 1);
+}
+
+}  // namespace
+}  // namespace wsdf

@@ -1,0 +1,1 @@
+wsdf_add_subdirectories()
