@@ -25,7 +25,7 @@ front_end:
       min_points_per_fit: 3    # fewer points in a cell: fit the line to the 3×3 neighbourhood
       deming_error_variance_ratio: 1.0
       weight:                  # eq. (1) and the r% rule
-        min_distance_m: 1.0    # d_min
+        min_distance_m: 5.0    # d_min (5 m: chosen on the CSAIL and corrected logs, see docs/BENCHMARKS.md)
         max_distance_m: 40.0   # d_max
         max_weight: 1.0        # W_max
         skip_ratio: 0.1        # r% as a fraction of w_last_max

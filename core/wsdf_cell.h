@@ -7,7 +7,7 @@ namespace wsdf {
 /// Parameters of the per-update weight, paper eq. (1), and of its use.
 struct WsdfWeightOptions {
   /// d_min: ranges at or below this get the full weight W_max, metres.
-  double min_distance_m = 1.0;
+  double min_distance_m = 5.0;
   /// d_max: ranges at or beyond this get weight 0, metres.
   double max_distance_m = 40.0;
   /// W_max: the weight of one update from a range of d_min or less.

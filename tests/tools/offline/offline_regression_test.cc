@@ -70,7 +70,7 @@ TEST_F(CsailPrefix, WsdfLmStaysWithinMeasuredBound) {
   std::printf("wsdf-lm: %zu relations, %.4f m / %.3f deg; odometry %.4f m / %.3f deg; long %zu\n",
               wsdf.all.matched, wsdf.all.translation_m.mean, wsdf.all.rotation_deg.mean,
               odometry.all.translation_m.mean, odometry.all.rotation_deg.mean, wsdf.long_relations.matched);
-  // Measured 2026-12-13: 0.0231 m / 0.403° mean over these 154 relations (raw odometry: 0.0526 m / 4.296°).
+  // Measured 2026-12-13: 0.0233 m / 0.412° mean over these 154 relations (raw odometry: 0.0526 m / 4.296°).
   EXPECT_LT(wsdf.all.translation_m.mean, 0.035);
   EXPECT_LT(wsdf.all.rotation_deg.mean, 0.6);
   EXPECT_LT(wsdf.all.translation_m.mean, 0.6 * odometry.all.translation_m.mean);
