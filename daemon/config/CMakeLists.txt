@@ -1,0 +1,4 @@
+target_sources(wsdf_daemon_lib PRIVATE
+  can_config.cc
+  can_config_loader.cc
+)
