@@ -1,0 +1,2 @@
+wsdf_add_fuzzer(NAME robosense_msop_fuzzer SOURCES robosense_msop_fuzzer.cc LIBS wsdf_drivers)
+wsdf_add_fuzzer(NAME robosense_difop_fuzzer SOURCES robosense_difop_fuzzer.cc LIBS wsdf_drivers)
