@@ -1,0 +1,10 @@
+# Trajectory, relations and evaluation-report files (used by the daemon and by wsdf-eval / wsdf-carmen2tum).
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(wsdf_daemon_lib PRIVATE
+  evaluation_report.cc
+  relations_file.cc
+  text_file_error.cc
+  text_file_lines.cc
+  tum_trajectory_file.cc
+)
+target_link_libraries(wsdf_daemon_lib PUBLIC nlohmann_json::nlohmann_json)

@@ -1,0 +1,15 @@
+#include "drivers/carmen/carmen_log_error.h"
+
+namespace wsdf::carmen {
+namespace {
+
+std::string Format(const std::string& file, std::size_t line, const std::string& what) {
+  return line == 0 ? file + ": " + what : file + ":" + std::to_string(line) + ": " + what;
+}
+
+}  // namespace
+
+CarmenLogError::CarmenLogError(const std::string& file, std::size_t line, const std::string& what)
+    : std::runtime_error(Format(file, line, what)), line_(line) {}
+
+}  // namespace wsdf::carmen
