@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=${1:-$root/out/bench}
-build=$root/build
+build=${WSDF_BUILD_DIR:-$root/build}
 "$root/scripts/build.sh" "$build" >/dev/null
 mkdir -p "$out"
 offline=$build/tools/offline/wsdf-offline

@@ -8,7 +8,13 @@ build_dir=$root/build-fuzz
 "$root/scripts/install-deps.sh"
 CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSDF_BUILD_FUZZERS=ON \
   -DWSDF_BUILD_TESTS=OFF -DWSDF_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build_dir" -j "$(nproc)"
+# Only the fuzz targets (and the libraries they link), not the tools.
+mapfile -t names < <(cmake --build "$build_dir" --target help | sed -n 's/^\.\.\. \([a-z0-9_]*_fuzzer\)$/\1/p')
+if ((${#names[@]} == 0)); then
+  echo "fuzz: no fuzz targets are defined" >&2
+  exit 1
+fi
+cmake --build "$build_dir" -j "$(nproc)" --target "${names[@]}"
 mapfile -t targets < <(find "$build_dir/fuzz" -type f -executable -name '*_fuzzer' | sort)
 if ((${#targets[@]} == 0)); then
   echo "fuzz: no fuzz targets were built" >&2
