@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(scan_projection_bench scan_projection_bench.cc)
+target_link_libraries(scan_projection_bench PRIVATE wsdf_core benchmark::benchmark)
+wsdf_target_options(scan_projection_bench)
