@@ -110,15 +110,18 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
   Accumulate(filtered.stats, &stats_.filter);
   ++stats_.scans;
 
+  bool insertable = true;
   if (last_stamp_.has_value()) {
     const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
     const int screen_level = predictions.size() > 1 && matcher_->levels() > 1 ? 1 : 0;
     std::size_t best = 0;
+    bool any_usable = false;
     for (std::size_t i = 0; i < predictions.size(); ++i) {
       const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
       const ScanMatchResult match = matcher_->MatchLevels(filtered.points_sensor, predicted_T_map_sensor,
                                                           matcher_->levels() - 1, screen_level);
+      any_usable = any_usable || match.usable();
       if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
       if (!result.matched || match.final_cost < result.match.final_cost) {
         result.match = match;
@@ -135,13 +138,16 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
       result.match = refined;
     }
     if (!result.matched) ++stats_.matches_rejected;
+    // A scan whose match converged somewhere implausible stays out of the map; one that had too little map
+    // to match against (a new area) goes in at its predicted pose, or the map could never grow there.
+    insertable = result.matched || !any_usable;
     if (result.matched && best > 0) ++stats_.alternative_predictions_won;
     result.predicted_T_map_base = predictions[best].T_map_base;
     result.prediction = predictions[best].source;
     result.T_map_base = result.matched ? result.match.T_map_sensor * options_.T_base_sensor.inverse()
                                        : result.predicted_T_map_base;
   }
-  if (motion_filter_.ShouldInsert(scan.stamp, result.T_map_base)) {
+  if (insertable && motion_filter_.ShouldInsert(scan.stamp, result.T_map_base)) {
     matcher_->Insert(filtered.points_sensor, filtered.ranges_m, result.T_map_base * options_.T_base_sensor);
     result.inserted = true;
     ++stats_.inserted;

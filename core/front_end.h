@@ -63,7 +63,7 @@ struct FrontEndResult {
   /// coarse levels, `initial_cost` is the finest level's cost where the refinement of the best one started.
   ScanMatchResult match;
   bool matched = false;   ///< The match was used (else the prediction was kept).
-  bool inserted = false;  ///< The scan went into the map.
+  bool inserted = false;  ///< The scan went into the map (never after a match rejected as implausible).
   ScanFilterStats filter;
 };
 

@@ -102,3 +102,31 @@ TEST(FrontEndOptions, ParsesKindNames) {
 
 }  // namespace
 }  // namespace wsdf
+
+namespace wsdf {
+namespace {
+
+TEST(FrontEnd, ImplausibleMatchIsNotInsertedIntoTheMap) {
+  const auto world = testing::SyntheticWorld::Room();
+  FrontEndOptions options;
+  options.max_correction_m = 0.01;  // every real correction is "implausible"
+  options.max_correction_rad = 0.001;
+  options.try_alternative_predictions = false;
+  options.motion_filter.min_distance_m = 0.0;  // insert whatever is allowed
+  FrontEnd front_end(options);
+  LaserScan scan = world.Scan(Pose2D());
+  scan.stamp = SensorTimeFromSeconds(1.0);
+  ASSERT_TRUE(front_end.AddScan(scan, Pose2D())->inserted);  // the first scan always goes in
+  scan = world.Scan(Pose2D(0.3, 0.0, 0.0));
+  scan.stamp = SensorTimeFromSeconds(2.0);
+  const auto result = front_end.AddScan(scan, Pose2D(0.1, 0.0, 0.0));  // odometry says 0.1 m, truth 0.3 m
+  ASSERT_TRUE(result.has_value());
+  EXPECT_FALSE(result->matched);
+  EXPECT_FALSE(result->inserted);
+  EXPECT_NEAR(result->T_map_base.x(), 0.1, 1e-9);
+  EXPECT_EQ(front_end.stats().inserted, 1u);
+  EXPECT_EQ(front_end.stats().matches_rejected, 1u);
+}
+
+}  // namespace
+}  // namespace wsdf
