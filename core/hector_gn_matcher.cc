@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/map_pyramid.h"
 #include "core/scan_normal_equations.h"
 
 namespace wsdf {
@@ -14,13 +15,10 @@ std::string HectorGnMatcherOptions::Validate() const {
 }
 
 HectorGnMatcher::HectorGnMatcher(const HectorGnMatcherOptions& options)
-    : matcher_(options.gn), gn_options_(options.gn) {
+    : levels_(MakeMapPyramid<OccupancyGrid>(options.map, options.levels)),
+      matcher_(options.gn),
+      gn_options_(options.gn) {
   assert(options.Validate().empty());
-  for (int l = 0; l < options.levels; ++l) {
-    OccupancyGridOptions level_options = options.map;
-    level_options.resolution_m = options.map.resolution_m * std::ldexp(1.0, l);
-    levels_.emplace_back(level_options);
-  }
 }
 
 ScanMatchResult HectorGnMatcher::MatchLevels(std::span<const Eigen::Vector2d> points_sensor,

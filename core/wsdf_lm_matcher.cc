@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "core/map_pyramid.h"
 #include "core/scan_normal_equations.h"
 
 namespace wsdf {
@@ -14,13 +15,10 @@ std::string WsdfLmMatcherOptions::Validate() const {
 }
 
 WsdfLmMatcher::WsdfLmMatcher(const WsdfLmMatcherOptions& options)
-    : matcher_(options.lm), loss_(options.lm.loss) {
+    : levels_(MakeMapPyramid<WsdfMap>(options.map, options.levels)),
+      matcher_(options.lm),
+      loss_(options.lm.loss) {
   assert(options.Validate().empty());
-  for (int l = 0; l < options.levels; ++l) {
-    WsdfMapOptions level_options = options.map;
-    level_options.resolution_m = options.map.resolution_m * std::ldexp(1.0, l);
-    levels_.emplace_back(level_options);
-  }
 }
 
 ScanMatchResult WsdfLmMatcher::MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
