@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "daemon/files/text_file_lines.h"
-#include "drivers/carmen/text_tokens.h"
 
 namespace wsdf {
 namespace {
@@ -14,22 +13,8 @@ constexpr std::array<const char*, 8> kFieldNames = {"t1", "t2", "x", "y", "z", "
 }  // namespace
 
 std::optional<Relation> ParseRelationLine(std::string_view line, std::string* error) {
-  error->clear();
-  const std::vector<std::string_view> tokens = SplitTokens(line);
-  if (tokens.empty() || tokens.front().front() == '#') return std::nullopt;
-  if (tokens.size() != kFieldNames.size()) {
-    *error = "expected 8 values (t1 t2 x y z roll pitch yaw), got " + std::to_string(tokens.size());
-    return std::nullopt;
-  }
   std::array<double, 8> values{};
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    const std::optional<double> value = ParseDouble(tokens[i]);
-    if (!value || !std::isfinite(*value)) {
-      *error = std::string(kFieldNames[i]) + " \"" + std::string(tokens[i]) + "\" is not a finite number";
-      return std::nullopt;
-    }
-    values[i] = *value;
-  }
+  if (!ParseNumberFields(line, kFieldNames, values, error)) return std::nullopt;
   return Relation{values[0], values[1], Pose2D(values[2], values[3], values[7])};
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -12,6 +13,12 @@ namespace wsdf {
 
 /// Reads a whole file into a string. Throws TextFileError (line 0) if it cannot be read.
 std::string ReadTextFile(const std::filesystem::path& path);
+
+/// Parses a line of exactly `field_names.size()` whitespace-separated finite numbers into `values` (same
+/// size). Returns false with `*error` empty for a blank or `#` line, and false with `*error` saying what is
+/// wrong for a malformed one ("expected 8 values (t1 t2 ...), got 7", "x \"abc\" is not a finite number").
+bool ParseNumberFields(std::string_view line, std::span<const char* const> field_names,
+                       std::span<double> values, std::string* error);
 
 /// Parses `contents` line by line with `parse_line(std::string_view line, std::string* error) ->
 /// std::optional<T>` (nullopt with an empty error = skip the line, nullopt with an error = malformed) and

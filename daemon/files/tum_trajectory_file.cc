@@ -7,7 +7,6 @@
 
 #include "daemon/atomic_file_writer.h"
 #include "daemon/files/text_file_lines.h"
-#include "drivers/carmen/text_tokens.h"
 
 namespace wsdf {
 namespace {
@@ -21,10 +20,6 @@ void AppendLine(const StampedPose2D& pose, std::string* out) {
   const int length = std::snprintf(line.data(), line.size(), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", pose.stamp_s,
                                    pose.pose.x(), pose.pose.y(), std::sin(half_yaw), std::cos(half_yaw));
   if (length > 0) out->append(line.data(), std::min(static_cast<std::size_t>(length), line.size() - 1));
-}
-
-bool IsCommentOrBlank(const std::vector<std::string_view>& tokens) {
-  return tokens.empty() || tokens.front().front() == '#';
 }
 
 }  // namespace
@@ -42,22 +37,8 @@ bool WriteTumTrajectory(const std::filesystem::path& path, std::span<const Stamp
 }
 
 std::optional<StampedPose2D> ParseTumLine(std::string_view line, std::string* error) {
-  error->clear();
-  const std::vector<std::string_view> tokens = SplitTokens(line);
-  if (IsCommentOrBlank(tokens)) return std::nullopt;
-  if (tokens.size() != kFieldNames.size()) {
-    *error = "expected 8 values (stamp x y z qx qy qz qw), got " + std::to_string(tokens.size());
-    return std::nullopt;
-  }
   std::array<double, 8> values{};
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
-    const std::optional<double> value = ParseDouble(tokens[i]);
-    if (!value || !std::isfinite(*value)) {
-      *error = std::string(kFieldNames[i]) + " \"" + std::string(tokens[i]) + "\" is not a finite number";
-      return std::nullopt;
-    }
-    values[i] = *value;
-  }
+  if (!ParseNumberFields(line, kFieldNames, values, error)) return std::nullopt;
   const auto [stamp, x, y, z, qx, qy, qz, qw] = values;
   static_cast<void>(z);
   const double norm = std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
