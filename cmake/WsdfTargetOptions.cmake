@@ -1,9 +1,15 @@
-# One place for the compiler flags every target of ours gets: strict warnings as errors, and the
-# sanitizers when WSDF_SANITIZE is on.
+# One place for the compiler flags every target of ours gets: strict warnings (as errors when WSDF_WERROR is
+# on, as scripts/ and CI do), and the sanitizers when WSDF_SANITIZE is on. WSDF_WERROR is off for a plain
+# `cmake` build so that a newer compiler's new warning never breaks a user's build.
+option(WSDF_WERROR "Treat compiler warnings as errors (ON in scripts/ and CI)" OFF)
+
 function(wsdf_target_options target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wnon-virtual-dtor
-    -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror)
+    -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+  if(WSDF_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(WSDF_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
                                              -fno-omit-frame-pointer)

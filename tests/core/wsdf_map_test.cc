@@ -134,7 +134,9 @@ TEST(WsdfMap, FarObservationsDoNotOverwriteNearOnes) {
   options.weight.skip_ratio = 0.5;
   WsdfMap map(options);
   IntegrateWall(&map);  // seen from 2 m
-  const WsdfCell before = *map.FindCell(map.geometry().CellOf({1.92, 0.0}));
+  const WsdfCell* before_cell = map.FindCell(map.geometry().CellOf({1.92, 0.0}));
+  ASSERT_NE(before_cell, nullptr);
+  const WsdfCell before = *before_cell;
   // The same wall, misplaced by 4 cm, seen from 8 m away: weight far below 50 % of the first.
   std::vector<Eigen::Vector2d> points;
   std::vector<double> ranges;
@@ -144,7 +146,9 @@ TEST(WsdfMap, FarObservationsDoNotOverwriteNearOnes) {
   }
   const WsdfIntegrationStats stats = map.Integrate(points, ranges, Eigen::Vector2d(-6.0, 0.0));
   EXPECT_GT(stats.updates_skipped, 0u);
-  EXPECT_FLOAT_EQ(map.FindCell(map.geometry().CellOf({1.92, 0.0}))->distance_m, before.distance_m);
+  const WsdfCell* after_cell = map.FindCell(map.geometry().CellOf({1.92, 0.0}));
+  ASSERT_NE(after_cell, nullptr);
+  EXPECT_FLOAT_EQ(after_cell->distance_m, before.distance_m);
 }
 
 TEST(WsdfMap, MemoryGrowsWithExploredArea) {
