@@ -32,7 +32,10 @@ bool WriteAll(int fd, std::string_view contents) {
 
 bool WriteFileAtomically(const std::filesystem::path& path, std::string_view contents, std::string* error) {
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
-  std::string pattern = (directory / ("." + path.filename().string() + ".tmpXXXXXX")).string();
+  // Appended, not `"." + name`: GCC 12 at -O3 reports a false -Wrestrict in operator+(const char*, string).
+  std::string temporary_name(".");
+  temporary_name.append(path.filename().string()).append(".tmpXXXXXX");
+  std::string pattern = (directory / temporary_name).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());

@@ -32,7 +32,10 @@ bool ParseNumberFields(std::string_view line, std::span<const char* const> field
   if (tokens.empty() || tokens.front().front() == '#') return false;
   if (tokens.size() != field_names.size()) {
     std::string names;
-    for (const char* name : field_names) names += (names.empty() ? "" : " ") + std::string(name);
+    for (const char* name : field_names) {  // appended: `"x" + std::string` trips GCC 12's -O3 -Wrestrict
+      if (!names.empty()) names += ' ';
+      names += name;
+    }
     *error = "expected " + std::to_string(field_names.size()) + " values (" + names + "), got " +
              std::to_string(tokens.size());
     return false;
