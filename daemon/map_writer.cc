@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "daemon/atomic_file_writer.h"
+#include "daemon/files/output_set.h"
 
 namespace wsdf {
 namespace {
@@ -59,17 +59,31 @@ std::string EncodePng(const RgbImage& image) {
   return out;
 }
 
-bool WriteMapFiles(const MapImage& map, std::span<const Pose2D> trajectory, const std::string& prefix,
-                   std::string* error) {
+std::array<std::string, 3> MapFileNames(const std::string& prefix) {
+  return {prefix + ".pgm", prefix + ".yaml", prefix + ".png"};
+}
+
+bool StageMapFiles(const MapImage& map, std::span<const Pose2D> trajectory, const std::string& prefix,
+                   OutputSet* outputs, std::string* error) {
   const std::string png = EncodePng(DrawTrajectory(map, trajectory));
   if (png.empty()) {
     *error = "cannot encode the PNG of " + prefix;
     return false;
   }
-  const std::string pgm_name = std::filesystem::path(prefix + ".pgm").filename().string();
-  return WriteFileAtomically(prefix + ".pgm", EncodePgm(map), error) &&
-         WriteFileAtomically(prefix + ".yaml", EncodeMapServerYaml(map, pgm_name), error) &&
-         WriteFileAtomically(prefix + ".png", png, error);
+  const std::array<std::string, 3> names = MapFileNames(prefix);
+  const std::string pgm_name = std::filesystem::path(names[0]).filename().string();
+  return outputs->Stage(names[0], EncodePgm(map), error) &&
+         outputs->Stage(names[1], EncodeMapServerYaml(map, pgm_name), error) &&
+         outputs->Stage(names[2], png, error);
+}
+
+bool WriteMapFiles(const MapImage& map, std::span<const Pose2D> trajectory, const std::string& prefix,
+                   std::string* error) {
+  OutputSet outputs;
+  for (const std::string& name : MapFileNames(prefix)) {
+    if (!outputs.Add(name, error)) return false;
+  }
+  return StageMapFiles(map, trajectory, prefix, &outputs, error) && outputs.Commit(error);
 }
 
 }  // namespace wsdf

@@ -13,7 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "daemon/atomic_file_writer.h"
+#include "daemon/files/output_set.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/front_end_config.h"
 #include "daemon/map_writer.h"
@@ -107,6 +107,19 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // Every output is reserved before the run and committed all or none after it (a typo fails now).
+  wsdf::OutputSet outputs;
+  std::string error;
+  std::vector<std::string> output_paths{trajectory_path};
+  for (const std::string& name : wsdf::MapFileNames(map_prefix)) output_paths.push_back(name);
+  if (!summary_json.empty()) output_paths.push_back(summary_json);
+  for (const std::string& path : output_paths) {
+    if (!outputs.Add(path, &error)) {
+      std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+      return 1;
+    }
+  }
+
   wsdf::carmen::CarmenLog log;
   try {
     wsdf::carmen::CarmenReaderOptions reader_options;
@@ -133,26 +146,21 @@ int main(int argc, char** argv) {
     });
   }
 
-  std::string error;
-  if (!wsdf::WriteTumTrajectory(trajectory_path, runner.trajectory(), &error)) {
-    std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
-    return 1;
-  }
   std::vector<wsdf::Pose2D> poses;
   for (const wsdf::StampedPose2D& p : runner.trajectory()) poses.push_back(p.pose);
-  if (!wsdf::WriteMapFiles(runner.RenderMap(log), poses, map_prefix, &error)) {
-    std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
-    return 1;
-  }
+  const wsdf::MapImage map = runner.RenderMap(log);
   const double peak_rss_mib = PeakRssMiB();
   const std::string kind(wsdf::ToString(options.kind));
-  PrintSummary(runner.report(), kind, peak_rss_mib);
-  std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
-  if (!summary_json.empty() &&
-      !wsdf::WriteFileAtomically(summary_json,
-                                 SummaryJson(runner.report(), kind, peak_rss_mib).dump(2) + "\n", &error)) {
+  if (!outputs.Stage(trajectory_path, wsdf::FormatTumTrajectory(runner.trajectory()), &error) ||
+      !wsdf::StageMapFiles(map, poses, map_prefix, &outputs, &error) ||
+      (!summary_json.empty() &&
+       !outputs.Stage(summary_json, SummaryJson(runner.report(), kind, peak_rss_mib).dump(2) + "\n",
+                      &error)) ||
+      !outputs.Commit(&error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
   }
+  PrintSummary(runner.report(), kind, peak_rss_mib);
+  std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
   return 0;
 }

@@ -1,12 +1,11 @@
 #include "tools/synth/recording_synthesis.h"
 
-#include <unistd.h>
 #include <algorithm>
 #include <exception>
-#include <system_error>
+#include <memory>
 
-#include "daemon/atomic_file_writer.h"
 #include "daemon/config/can_config_loader.h"
+#include "daemon/files/output_set.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "drivers/robosense/pcap_writer.h"
 
@@ -37,28 +36,17 @@ bool ReadScans(const SynthesisRequest& request, std::vector<carmen::CarmenScan>*
   return true;
 }
 
-bool WritePcap(const SynthesisRequest& request, const std::vector<LaserScan>& scans, SynthesisReport* report,
-               std::string* error) {
-  const std::filesystem::path temp = request.pcap.string() + ".tmp-" + std::to_string(::getpid());
+bool WritePcap(const std::vector<LaserScan>& scans, const SynthesisRequest& request,
+               const std::filesystem::path& staging_path, SynthesisReport* report, std::string* error) {
   Rs16RecordingSynthesiser lidar(request.lidar);
-  {
-    std::unique_ptr<PcapWriter> writer = PcapWriter::Open(temp.string(), PcapWriterOptions{}, error);
-    if (!writer) return false;
-    if (!lidar.Write(scans, writer.get(), error)) {
-      writer.reset();
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      return false;
-    }
-  }
-  report->lidar = lidar.stats();
-  std::error_code ec;
-  std::filesystem::rename(temp, request.pcap, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    *error = "cannot rename the capture to " + request.pcap.string();
+  std::unique_ptr<PcapWriter> writer = PcapWriter::Open(staging_path.string(), PcapWriterOptions{}, error);
+  if (!writer) return false;
+  if (!lidar.Write(scans, writer.get(), error)) return false;
+  if (!writer->Flush()) {
+    *error = "cannot write " + request.pcap.string();
     return false;
   }
+  report->lidar = lidar.stats();
   return true;
 }
 
@@ -77,6 +65,9 @@ bool SynthesiseRecording(const SynthesisRequest& request, SynthesisReport* repor
     *error = e;
     return false;
   }
+  // Both outputs are reserved before any work and committed together: a failed run leaves neither.
+  OutputSet outputs;
+  if (!outputs.Add(request.pcap, error) || !outputs.Add(request.candump, error)) return false;
   std::vector<std::string> errors;
   const std::optional<CanConfig> config = LoadCanConfig(request.can_map, &errors);
   if (!config) {
@@ -98,8 +89,8 @@ bool SynthesiseRecording(const SynthesisRequest& request, SynthesisReport* repor
   const std::optional<std::string> candump = can.Synthesise(profile, error);
   if (!candump) return false;
   report->can = can.stats();
-  if (!WritePcap(request, scans, report, error)) return false;
-  return WriteFileAtomically(request.candump, *candump, error);
+  return WritePcap(scans, request, outputs.StagingPath(request.pcap), report, error) &&
+         outputs.Stage(request.candump, *candump, error) && outputs.Commit(error);
 }
 
 }  // namespace wsdf::synth
