@@ -60,7 +60,7 @@ TEST(MapWriter, WritesAllThreeFilesOrFailsCleanly) {
   const std::vector<Pose2D> trajectory = {Pose2D(-0.95, 2.55, 0), Pose2D(-0.85, 2.6, 0)};
   ASSERT_TRUE(WriteMapFiles(SmallMap(), trajectory, (dir / "m").string(), &error)) << error;
   for (const char* ext : {".pgm", ".yaml", ".png"})
-    EXPECT_TRUE(std::filesystem::exists(dir / ("m" + std::string(ext))));
+    EXPECT_TRUE(std::filesystem::exists(dir / std::string("m").append(ext)));  // GCC 12 -O3: no "m" + string
   EXPECT_FALSE(WriteMapFiles(SmallMap(), trajectory, (dir / "no" / "m").string(), &error));
   EXPECT_FALSE(error.empty());
   std::filesystem::remove_all(dir);

@@ -9,7 +9,10 @@ namespace {
 
 // Ethernet + [802.1Q] + IPv4 (20 B) + UDP to port 6699 carrying `payload_bytes` bytes of 0xAB.
 std::vector<std::uint8_t> Frame(std::size_t payload_bytes, bool vlan = false, std::size_t padding = 0) {
-  std::vector<std::uint8_t> f(12, 0x02);
+  std::vector<std::uint8_t> f;
+  f.reserve(64 + payload_bytes +
+            padding);  // no reallocation: GCC 12 -O3 reports a false -Warray-bounds in it
+  f.assign(12, 0x02);
   if (vlan) f.insert(f.end(), {0x81, 0x00, 0x00, 0x05});
   f.insert(f.end(), {0x08, 0x00});
   const std::size_t ip_total = 20 + 8 + payload_bytes;
