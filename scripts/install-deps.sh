@@ -10,6 +10,7 @@ packages=(
   libpng-dev zlib1g-dev libsystemd-dev
   clang libclang-rt-14-dev clang-format
   can-utils iproute2 python3
+  dpkg-dev file
 )
 
 missing=()

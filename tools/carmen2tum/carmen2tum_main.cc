@@ -15,6 +15,7 @@
 #pragma GCC diagnostic pop
 
 #include "daemon/files/tum_trajectory_file.h"
+#include "daemon/version/build_info.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "drivers/carmen/carmen_trajectory.h"
 
@@ -39,6 +40,7 @@ const char* SourceName(wsdf::carmen::CarmenLog::OdometrySource source) {
 int main(int argc, char** argv) {
   CLI::App app{
       "Writes the logged poses or the raw odometry of a CARMEN log (plain or .gz) as a TUM trajectory."};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-carmen2tum"));
   std::string log_path, out_path, pose_name, odometry_name = "auto";
   wsdf::carmen::CarmenReaderOptions options;
   app.add_option("log", log_path, "CARMEN log")->required();

@@ -23,6 +23,7 @@
 #include "daemon/files/evaluation_report.h"
 #include "daemon/files/relations_file.h"
 #include "daemon/files/tum_trajectory_file.h"
+#include "daemon/version/build_info.h"
 
 namespace {
 
@@ -82,6 +83,7 @@ int RunAte(const Arguments& args) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Scores a 2D trajectory (TUM file): Freiburg relations metric or absolute trajectory error."};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-eval"));
   app.require_subcommand(1);
   Arguments args;
 

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #pragma GCC diagnostic pop
 
+#include "daemon/version/build_info.h"
 #include "drivers/robosense/lidar_pcd_writer.h"
 #include "drivers/robosense/pcap_packet_source.h"
 #include "drivers/robosense/robosense_angle_file.h"
@@ -156,6 +157,7 @@ int Dump(DumpArguments& args) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Decode a RoboSense RS-16 / Helios-16P capture into one ASCII PCD per frame"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-lidar-dump"));
   DumpArguments args;
   app.add_option("capture", args.capture, "pcap/pcapng capture (Ethernet link type)")
       ->required()

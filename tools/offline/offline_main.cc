@@ -17,6 +17,7 @@
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/front_end_config.h"
 #include "daemon/map_writer.h"
+#include "daemon/version/build_info.h"
 #include "tools/offline/offline_runner.h"
 #include "tools/offline/progress_bar.h"
 
@@ -74,6 +75,7 @@ void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, 
 
 int main(int argc, char** argv) {
   CLI::App app{"wsdf-offline: run the wsdf-slam front-end over a CARMEN log"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-offline"));
   std::string log_path, frontend = "wsdf-lm", config_path, trajectory_path, map_prefix, summary_json,
                         odometry_mode = "auto";
   bool no_odometry = false, print_poses = false;

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #pragma GCC diagnostic pop
 
+#include "daemon/version/build_info.h"
 #include "tools/synth/recording_synthesis.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   request.can_map = "config/can/example.yaml";
   std::string model = "rs16";
   CLI::App app{"Synthesise an RS-16 pcap and a candump log of IMU and wheel frames from a CARMEN log"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-synth-recording"));
   app.add_option("LOG", request.carmen_log, "CARMEN log (plain or gzip)")->required();
   app.add_option("--pcap", request.pcap, "output RS-16 capture")->required();
   app.add_option("--candump", request.candump, "output candump log")->required();
