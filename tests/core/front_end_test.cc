@@ -41,17 +41,21 @@ class FrontEndDrive : public ::testing::TestWithParam<FrontEndKind> {
   }
 };
 
+// The worst position error over the drive, metres: measured 7.3 mm (wsdf-lm) and 22.7 / 21.6 mm (hector-gn,
+// with / without odometry; GCC 12 Release), bounded at ~2.7x so that a regression shows.
+double WorstErrorBound(FrontEndKind kind) { return kind == FrontEndKind::kWsdfLm ? 0.020 : 0.060; }
+
 TEST_P(FrontEndDrive, TracksWithBiasedOdometry) {
   FrontEndOptions options;
   options.kind = GetParam();
-  EXPECT_LT(FinalError(options, true), 0.05);
+  EXPECT_LT(FinalError(options, true), WorstErrorBound(GetParam()));
 }
 
 TEST_P(FrontEndDrive, TracksWithoutOdometry) {
   FrontEndOptions options;
   options.kind = GetParam();
   options.use_odometry = false;
-  EXPECT_LT(FinalError(options, false), 0.05);
+  EXPECT_LT(FinalError(options, false), WorstErrorBound(GetParam()));
 }
 
 INSTANTIATE_TEST_SUITE_P(BothFrontEnds, FrontEndDrive,

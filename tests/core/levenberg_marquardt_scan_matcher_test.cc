@@ -51,38 +51,43 @@ class LmInRoom : public ::testing::Test {
   FilteredScan query_;
 };
 
+// Measured (GCC 12 Release): every start converges to 1.43 mm in x and y and 8.8e-5 rad in yaw of the truth
+// (the map's discretisation); the bounds leave ~2.8x so that a regression shows.
+constexpr double kXyTolerance = 0.004;
+constexpr double kYawTolerance = 2.5e-4;
+
 TEST_F(LmInRoom, ConvergesFromOffsetAlongX) {
   const ScanMatchResult r = MatchFrom(Pose2D(query_truth_.x() + 0.25, query_truth_.y(), query_truth_.yaw()));
   ASSERT_TRUE(r.usable()) << ToString(r.termination);
-  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), 0.005);
+  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), kYawTolerance);
   EXPECT_LT(r.final_cost, r.initial_cost);
 }
 
 TEST_F(LmInRoom, ConvergesFromOffsetAlongY) {
   const ScanMatchResult r = MatchFrom(Pose2D(query_truth_.x(), query_truth_.y() - 0.25, query_truth_.yaw()));
   ASSERT_TRUE(r.usable()) << ToString(r.termination);
-  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), 0.005);
+  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), kYawTolerance);
 }
 
 TEST_F(LmInRoom, ConvergesFromOffsetInRotation) {
   const ScanMatchResult r = MatchFrom(Pose2D(query_truth_.x(), query_truth_.y(), query_truth_.yaw() + 0.12));
   ASSERT_TRUE(r.usable()) << ToString(r.termination);
-  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), 0.005);
+  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), kYawTolerance);
 }
 
 TEST_F(LmInRoom, ConvergesFromCombinedOffsetAndReportsCovariance) {
   const ScanMatchResult r =
       MatchFrom(Pose2D(query_truth_.x() - 0.15, query_truth_.y() + 0.15, query_truth_.yaw() - 0.08));
   ASSERT_TRUE(r.usable()) << ToString(r.termination);
-  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), 0.005);
+  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), kXyTolerance);
+  EXPECT_NEAR(r.T_map_sensor.yaw(), query_truth_.yaw(), kYawTolerance);
   EXPECT_GT(r.iterations, 0);
   EXPECT_TRUE(r.covariance.isApprox(r.covariance.transpose()));
   EXPECT_GT(r.covariance.diagonal().minCoeff(), 0.0);
@@ -97,8 +102,9 @@ TEST_F(LmInRoom, RobustLossAlsoConverges) {
   matcher.Insert(scan.points_sensor, scan.ranges_m, truth_);
   const ScanMatchResult r = matcher.Match(query_.points_sensor, Pose2D(0.45, 0.1, 0.0));
   ASSERT_TRUE(r.usable());
-  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.01);
-  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.01);
+  // Measured: 0.02 mm in x, 0.63 mm in y.
+  EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.002);
+  EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.002);
 }
 
 TEST(LevenbergMarquardtScanMatcher, EmptyMapIsTooFewPoints) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -67,7 +68,14 @@ TEST(UdpPacketSourceTest, AllLoopbackPacketsArriveDecoded) {
     // Drain as we go so the test does not depend on the socket buffer size.
     io.poll();
   }
-  while (source.stats().datagrams < kPackets + 1) io.run_one();
+  // A bounded wait: a datagram lost on loopback fails the test within 10 s instead of hanging it until
+  // CTest's timeout.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (source.stats().datagrams < kPackets + 1 && std::chrono::steady_clock::now() < deadline) {
+    io.run_one_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_EQ(source.stats().datagrams, static_cast<decltype(source.stats().datagrams)>(kPackets + 1))
+      << "datagrams did not arrive within 10 s";
   source.Stop();
   io.poll();
   EXPECT_EQ(driver->stats().msop_packets, static_cast<std::uint64_t>(kPackets));
