@@ -1,15 +1,43 @@
 #!/usr/bin/env bash
-# Builds wsdf-slam and runs the whole test suite with CTest.
+# Builds wsdf-slam and runs the whole test suite with CTest, then names the tests that skipped.
 # Usage: scripts/test.sh            (build/ , RelWithDebInfo)
-#        scripts/test.sh --sanitize (build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer)
+#        scripts/test.sh --sanitize (build-asan/, Debug, AddressSanitizer + UndefinedBehaviorSanitizer;
+#                                    without the `package` test: a package of sanitizer builds is no use)
+#        scripts/test.sh --release  (build-release/, Release as packagers build it, install prefix /usr as
+#                                    in the Debian package; the `package` test builds and checks the .deb)
+# Extra arguments go to ctest (e.g. -R OutputSet).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-if [[ ${1:-} == --sanitize ]]; then
-  build_dir=$root/build-asan
-  WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest_args=()
+case ${1:-} in
+  --sanitize)
+    shift
+    build_dir=$root/build-asan
+    WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    ctest_args=(-LE package)
+    ;;
+  --release)
+    shift
+    build_dir=$root/build-release
+    WSDF_BUILD_TYPE=Release "$root/scripts/build.sh" "$build_dir" -DCMAKE_INSTALL_PREFIX=/usr \
+      -DWSDF_BUILD_BENCHMARKS=OFF
+    ;;
+  *)
+    build_dir=$root/build
+    "$root/scripts/build.sh" "$build_dir"
+    ;;
+esac
+log=$build_dir/ctest-output.txt
+rc=0
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 600 "${ctest_args[@]}" "$@" \
+  2>&1 | tee "$log" || rc=$?
+# A test that skips on every run must be visible: name them all.
+mapfile -t skipped < <(sed -n 's/^ *[0-9]*\/[0-9]* Test *#[0-9]*: \([^ ]*\) .*\*\*\*Skipped.*/\1/p' "$log" | sort)
+if ((${#skipped[@]})); then
+  echo "skipped tests (${#skipped[@]}) in $(basename "$build_dir"):"
+  printf '  %s\n' "${skipped[@]}"
 else
-  build_dir=$root/build
-  "$root/scripts/build.sh" "$build_dir"
+  echo "skipped tests in $(basename "$build_dir"): none"
 fi
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 600
+exit "$rc"
