@@ -33,11 +33,12 @@ set(CPACK_PACKAGE_NAME wsdf-slam)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT ${WSDF_PACKAGE_MAINTAINER})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "2D LiDAR SLAM daemon for robots (WSDF map, Levenberg-Marquardt)")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "wsdf-slam estimates a robot's pose from a 2D LiDAR (or a RoboSense RS-16 / Helios-16P\n"
-    " sliced to 2D) and wheel/IMU odometry over SocketCAN, on a map of weighted signed distances.\n"
-    " The package ships the tools (wsdf-offline, wsdf-eval, wsdf-synth-recording, ...), the\n"
-    " configuration in /etc/wsdf-slam and, once the daemon exists, its systemd service.")
+string(CONCAT CPACK_DEBIAN_PACKAGE_DESCRIPTION  # lines under 80 columns (lintian)
+       "wsdf-slam estimates a robot's pose from a 2D LiDAR (or a RoboSense RS-16 /\n"
+       "Helios-16P sliced to 2D) and wheel/IMU odometry over SocketCAN, on a map of\n"
+       "weighted signed distances. The package ships the tools (wsdf-offline,\n"
+       "wsdf-eval, wsdf-synth-recording, ...), the configuration in /etc/wsdf-slam\n"
+       "and, once the daemon exists, its systemd service.")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # wsdf-slam_VERSION_amd64.deb
