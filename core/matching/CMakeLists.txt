@@ -1,0 +1,5 @@
+target_sources(wsdf_core PRIVATE
+  branch_and_bound_scan_matcher.cc
+  precomputation_grid_stack.cc
+  probability_grid.cc
+)

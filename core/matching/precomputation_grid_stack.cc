@@ -1,0 +1,47 @@
+#include "core/matching/precomputation_grid_stack.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace wsdf {
+
+PrecomputationGridStack::PrecomputationGridStack(const ProbabilityGrid& grid, int max_depth) {
+  assert(max_depth >= 0);
+  depths_.reserve(static_cast<std::size_t>(max_depth) + 1);
+  Depth base{grid.origin_cell(), grid.size_cells(), {}};
+  base.values.resize(static_cast<std::size_t>(base.size_cells.x()) *
+                     static_cast<std::size_t>(base.size_cells.y()));
+  for (int y = 0; y < base.size_cells.y(); ++y) {
+    for (int x = 0; x < base.size_cells.x(); ++x) {
+      base.values[static_cast<std::size_t>(y * base.size_cells.x() + x)] =
+          grid.Value(base.origin_cell + Eigen::Vector2i(x, y));
+    }
+  }
+  depths_.push_back(std::move(base));
+  // Doubling: the 2^h window at c is the max of the four 2^(h−1) windows at c + {0, s}² with s = 2^(h−1).
+  for (int h = 1; h <= max_depth; ++h) {
+    const int s = 1 << (h - 1);
+    const Eigen::Vector2i origin = grid.origin_cell() - Eigen::Vector2i::Constant((1 << h) - 1);
+    const Eigen::Vector2i size = grid.size_cells() + Eigen::Vector2i::Constant((1 << h) - 1);
+    Depth next{origin, size, {}};
+    next.values.resize(static_cast<std::size_t>(size.x()) * static_cast<std::size_t>(size.y()));
+    const int previous = h - 1;
+    for (int y = 0; y < size.y(); ++y) {
+      for (int x = 0; x < size.x(); ++x) {
+        const Eigen::Vector2i c = origin + Eigen::Vector2i(x, y);
+        next.values[static_cast<std::size_t>(y * size.x() + x)] = std::max(
+            {Value(previous, c), Value(previous, c + Eigen::Vector2i(s, 0)),
+             Value(previous, c + Eigen::Vector2i(0, s)), Value(previous, c + Eigen::Vector2i(s, s))});
+      }
+    }
+    depths_.push_back(std::move(next));
+  }
+}
+
+std::size_t PrecomputationGridStack::MemoryBytes() const {
+  std::size_t bytes = 0;
+  for (const Depth& d : depths_) bytes += d.values.size();
+  return bytes;
+}
+
+}  // namespace wsdf
