@@ -1,0 +1,6 @@
+wsdf_add_gtest(NAME core_matching_tests
+  SOURCES
+    branch_and_bound_scan_matcher_test.cc
+    precomputation_grid_stack_test.cc
+    probability_grid_test.cc
+  LIBS wsdf_core)
