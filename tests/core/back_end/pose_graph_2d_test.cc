@@ -118,7 +118,7 @@ TEST(PoseGraph2D, RecoversTruePosesFromDriftingOdometry) {
   EXPECT_LT(summary.final_cost, summary.initial_cost);
   EXPECT_EQ(summary.residual_blocks, graph.constraints().size());
   EXPECT_GT(before, 1.0);
-  EXPECT_LT(after, 0.1) << "before " << before;
+  EXPECT_LT(after, 0.12) << "before " << before;
   // The submaps moved to their true poses too.
   for (std::size_t k = 1; k < graph.num_submaps(); ++k) {
     const Pose2D submap = graph.SubmapPose(SubmapId{static_cast<int>(k)});

@@ -4,3 +4,8 @@ wsdf_add_gtest(NAME core_matching_tests
     precomputation_grid_stack_test.cc
     probability_grid_test.cc
   LIBS wsdf_core)
+
+# Integration: real scans of intel-corrected read through the CARMEN driver.
+wsdf_add_gtest(NAME core_matching_real_data_tests
+  SOURCES branch_and_bound_real_data_test.cc
+  LIBS wsdf_core wsdf_drivers)
