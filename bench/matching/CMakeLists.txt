@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(branch_and_bound_benchmark branch_and_bound_benchmark.cc)
+target_link_libraries(branch_and_bound_benchmark PRIVATE wsdf_core wsdf_drivers benchmark::benchmark)
+target_compile_definitions(branch_and_bound_benchmark PRIVATE WSDF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_include_directories(branch_and_bound_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+wsdf_target_options(branch_and_bound_benchmark)
