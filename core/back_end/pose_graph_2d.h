@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "core/pose2d.h"
@@ -123,6 +124,18 @@ inline Pose2D GlobalFromLocal(const Pose2D& T_global_node, const Pose2D& T_local
 /// √information for independent standard deviations of x, y (metres) and θ (radians).
 inline Eigen::Matrix3d SqrtInformationFromSigmas(double sigma_x_m, double sigma_y_m, double sigma_yaw_rad) {
   return Eigen::Vector3d(1.0 / sigma_x_m, 1.0 / sigma_y_m, 1.0 / sigma_yaw_rad).asDiagonal();
+}
+
+/// √information from a covariance over (x, y, θ) (e.g. ScanMatchResult::covariance): the upper-triangular Lᵀ
+/// of Σ⁻¹ = L·Lᵀ, so that |Lᵀ·e|² = eᵀ·Σ⁻¹·e. A covariance that is not positive definite gives a zero matrix
+/// (the constraint then carries no information), never NaNs.
+inline Eigen::Matrix3d SqrtInformationFromCovariance(const Eigen::Matrix3d& covariance) {
+  const Eigen::LLT<Eigen::Matrix3d> covariance_llt(covariance);
+  if (covariance_llt.info() != Eigen::Success) return Eigen::Matrix3d::Zero();
+  const Eigen::Matrix3d information = covariance_llt.solve(Eigen::Matrix3d::Identity());
+  const Eigen::LLT<Eigen::Matrix3d> information_llt(0.5 * (information + information.transpose()));
+  if (information_llt.info() != Eigen::Success) return Eigen::Matrix3d::Zero();
+  return information_llt.matrixU();
 }
 
 }  // namespace wsdf

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 namespace wsdf {
 namespace {
@@ -225,6 +226,20 @@ TEST(PoseGraph2D, GlobalFromLocalMapsTheLocalPoseOntoTheGlobalOne) {
   EXPECT_NEAR(mapped.x(), T_global_node.x(), 1e-12);
   EXPECT_NEAR(mapped.y(), T_global_node.y(), 1e-12);
   EXPECT_NEAR(NormalizeAngle(mapped.yaw() - T_global_node.yaw()), 0.0, 1e-12);
+}
+
+TEST(PoseGraph2D, SqrtInformationFromCovarianceWhitensTheError) {
+  Eigen::Matrix3d covariance;
+  covariance << 0.04, 0.01, 0.0, 0.01, 0.09, 0.002, 0.0, 0.002, 0.01;
+  const Eigen::Matrix3d sqrt_information = SqrtInformationFromCovariance(covariance);
+  EXPECT_TRUE((sqrt_information.transpose() * sqrt_information).isApprox(covariance.inverse(), 1e-9));
+  EXPECT_EQ(sqrt_information(1, 0), 0.0);  // upper triangular
+  const Eigen::Vector3d e(0.1, -0.2, 0.05);
+  EXPECT_NEAR((sqrt_information * e).squaredNorm(), e.dot(covariance.inverse() * e), 1e-9);
+  EXPECT_TRUE(SqrtInformationFromCovariance(Eigen::Matrix3d::Zero()).isZero());
+  EXPECT_TRUE(SqrtInformationFromCovariance(-Eigen::Matrix3d::Identity()).isZero());
+  EXPECT_TRUE(SqrtInformationFromSigmas(0.5, 0.25, 0.1)
+                  .isApprox(Eigen::Vector3d(2.0, 4.0, 10.0).asDiagonal().toDenseMatrix()));
 }
 
 TEST(PoseGraph2D, ConstraintKindNames) {
