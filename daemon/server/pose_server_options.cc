@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <boost/asio/ip/address.hpp>
+#include "daemon/server/asio_includes.h"
 
 namespace wsdf::daemon {
 
