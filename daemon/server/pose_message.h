@@ -21,11 +21,10 @@ std::string_view ToString(TrackingState state);
 /// counter-clockwise, metres and radians). `x_m, y_m, yaw_rad` is T_map_base; `T_map_odom` is the
 /// correction that takes the odometry frame to the map. Value type.
 struct PoseMessage {
-  std::uint64_t seq = 0;  ///< Strictly increasing per daemon run, from 1.
-  std::int64_t sensor_stamp_ns =
-      0;                           ///< Stamp of the scan the pose belongs to, sensor clock (ns since epoch).
-  std::int64_t host_stamp_ns = 0;  ///< Host CLOCK_REALTIME when the pose was estimated (ns since epoch).
-  std::string frame_id = "map";    ///< Parent frame.
+  std::uint64_t seq = 0;              ///< Strictly increasing per daemon run, from 1.
+  std::int64_t sensor_stamp_ns = 0;   ///< Stamp of the scan the pose belongs to, sensor clock (ns since epoch).
+  std::int64_t host_stamp_ns = 0;     ///< Host CLOCK_REALTIME when the pose was estimated (ns since epoch).
+  std::string frame_id = "map";       ///< Parent frame.
   std::string odom_frame_id = "odom";
   std::string child_frame_id = "base_link";
   double x_m = 0.0;

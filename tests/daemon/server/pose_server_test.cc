@@ -336,8 +336,8 @@ TEST(PoseServer, AClientThatNeverReadsIsDroppedAndTheOthersMissNothing) {
     }
   });
   for (std::uint64_t seq = 1; seq <= kPoses; ++seq) {
-    // Flow control by the test (not by time): the reader stays within 200 poses of the publisher.
-    while (in_order && last_received + 200 < seq) std::this_thread::sleep_for(std::chrono::microseconds(100));
+    // Flow control by the test (not by time): the reader stays within 50 poses (~28 kB) of the publisher.
+    while (in_order && last_received + 50 < seq) std::this_thread::sleep_for(std::chrono::microseconds(100));
     harness.server().PublishPose(SyntheticPose(seq));
   }
   reading.join();
