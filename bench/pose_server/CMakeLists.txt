@@ -1,0 +1,5 @@
+find_package(CLI11 REQUIRED)
+add_executable(pose_server_fanout_bench pose_server_fanout_bench.cc ${PROJECT_SOURCE_DIR}/tests/daemon/server/fake_daemon_service.cc)
+target_link_libraries(pose_server_fanout_bench PRIVATE wsdf_daemon_lib CLI11::CLI11 Threads::Threads)
+target_include_directories(pose_server_fanout_bench PRIVATE ${PROJECT_SOURCE_DIR})
+wsdf_target_options(pose_server_fanout_bench)
