@@ -10,6 +10,6 @@ target_sources(wsdf_daemon_lib PRIVATE
   pose_server_options_loader.cc
   pose_session.cc
 )
-set_source_files_properties(pose_request_handler.cc PROPERTIES
-  COMPILE_DEFINITIONS WSDF_RELEASE="${PROJECT_VERSION}")
+# The release in the VERSION banner.
+target_compile_definitions(wsdf_daemon_lib PRIVATE WSDF_RELEASE="${PROJECT_VERSION}")
 target_link_libraries(wsdf_daemon_lib PUBLIC nlohmann_json::nlohmann_json)

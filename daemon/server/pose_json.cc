@@ -43,7 +43,19 @@ nlohmann::json PoseToJson(const PoseMessage& pose) {
 }
 
 std::string ToProtocolLine(const nlohmann::json& object) {
-  std::string line = object.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  // `class` first, then `id`, then the rest in name order: easier to read in a terminal and in logs.
+  nlohmann::ordered_json ordered = nlohmann::ordered_json::object();
+  if (object.is_object()) {
+    for (const char* key : {"class", "id"}) {
+      if (const auto it = object.find(key); it != object.end()) ordered[key] = *it;
+    }
+    for (const auto& [key, value] : object.items()) {
+      if (key != "class" && key != "id") ordered[key] = value;
+    }
+  } else {
+    ordered = object;
+  }
+  std::string line = ordered.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   line.push_back('\n');
   return line;
 }

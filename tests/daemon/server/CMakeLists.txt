@@ -13,3 +13,4 @@ wsdf_add_gtest(NAME daemon_server_tests
     pose_server_options_loader_test.cc
     pose_server_test.cc
   LIBS wsdf_pose_server_testing)
+target_compile_definitions(daemon_server_tests PRIVATE WSDF_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -47,7 +47,8 @@ TEST(PoseServer, SendsAVersionBannerOnUnixAndTcp) {
   EXPECT_EQ(ClassOf(banner), "VERSION");
   EXPECT_EQ(banner["proto_major"], 1);
   EXPECT_EQ(banner["proto_minor"], 0);
-  EXPECT_TRUE(banner["release"].is_string());
+  EXPECT_EQ(banner["release"], WSDF_PROJECT_VERSION);
+  EXPECT_EQ(unix_client.ReadLine(std::chrono::milliseconds(1)), std::nullopt);  // One banner only.
   ASSERT_NE(harness.tcp_port(), 0);
   LineClient tcp_client;
   ASSERT_TRUE(tcp_client.ConnectTcp(harness.tcp_port()));
@@ -92,6 +93,16 @@ TEST(PoseServer, GetPoseBeforeAndAfterTheFirstPose) {
   EXPECT_DOUBLE_EQ(pose["covariance"][4].get<double>(), 0.0009);
   EXPECT_EQ(pose["state"], "tracking");
   EXPECT_DOUBLE_EQ(pose["match_score"].get<double>(), 0.875);
+}
+
+TEST(PoseServer, LinesStartWithClassThenId) {
+  PoseServerHarness harness;
+  harness.service().SetLatestPose(SyntheticPose(2));
+  auto client = Connect(harness);
+  ASSERT_TRUE(client->SendLine(R"({"request":"get_pose","id":"q"})"));
+  const std::optional<std::string> line = client->ReadLine();
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->rfind(R"({"class":"POSE","id":"q",)", 0), 0u) << *line;
 }
 
 TEST(PoseServer, NonFinitePoseFieldsAreLeftOutNeverNull) {
