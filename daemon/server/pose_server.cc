@@ -17,6 +17,21 @@ namespace wsdf::daemon {
 namespace asio = boost::asio;
 using boost::system::error_code;
 
+namespace {
+
+/// The first bytes of a client's line, safe for a log: control and non-ASCII bytes become '?'.
+std::string Printable(std::string_view line) {
+  constexpr std::size_t kShownBytes = 80;
+  std::string shown(line.substr(0, kShownBytes));
+  for (char& c : shown) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  if (line.size() > kShownBytes) shown += "...";
+  return shown;
+}
+
+}  // namespace
+
 std::shared_ptr<PoseServer> PoseServer::Create(asio::io_context& io, PoseServerOptions options,
                                                DaemonService* service) {
   return std::shared_ptr<PoseServer>(new PoseServer(io, std::move(options), service));
@@ -141,6 +156,10 @@ void PoseServer::OnAccepted(std::shared_ptr<PoseSession::Socket> socket, bool is
 
 void PoseServer::Reject(std::shared_ptr<PoseSession::Socket> socket) {
   counters_->clients_rejected.fetch_add(1, std::memory_order_relaxed);
+  if (std::uint64_t suppressed = 0; rejected_log_.Allow(&suppressed)) {
+    spdlog::warn("pose server: refused a connection, {} clients already ({} more refusals not logged)",
+                 options_.max_clients, suppressed);
+  }
   auto line = std::make_shared<const std::string>(ToProtocolLine(PoseRequestHandler::ErrorObject(
       "too_many_clients", "the server has " + std::to_string(options_.max_clients) + " clients already")));
   asio::async_write(*socket, asio::buffer(*line), [socket, line](const error_code&, std::size_t) {
@@ -187,7 +206,16 @@ void PoseServer::FanOut(const PoseMessage& pose) {
 }
 
 void PoseServer::OnRequestLine(const std::shared_ptr<PoseSession>& session, std::string_view line) {
+  const auto bad_requests = [this] {
+    return counters_->requests_malformed.load(std::memory_order_relaxed) +
+           counters_->requests_unknown.load(std::memory_order_relaxed);
+  };
+  const std::uint64_t bad_before = bad_requests();
   handler_.Handle(session, line);
+  if (bad_requests() == bad_before) return;
+  if (std::uint64_t suppressed = 0; bad_request_log_.Allow(&suppressed)) {
+    spdlog::info("pose server: bad request '{}' ({} more not logged)", Printable(line), suppressed);
+  }
 }
 
 void PoseServer::OnLineTooLong(const std::shared_ptr<PoseSession>& session) {
@@ -198,6 +226,11 @@ void PoseServer::OnLineTooLong(const std::shared_ptr<PoseSession>& session) {
 }
 
 void PoseServer::OnSessionClosed(PoseSession* session) {
+  if (std::uint64_t suppressed = 0; session->dropped_slow() && dropped_log_.Allow(&suppressed)) {
+    spdlog::warn(
+        "pose server: dropped a client that did not read ({} bytes queued; {} more drops not logged)",
+        options_.max_client_buffer_bytes, suppressed);
+  }
   --open_sessions_;
   counters_->clients_connected.store(open_sessions_, std::memory_order_relaxed);
   // Erased later: this may run inside FanOut's loop over sessions_.

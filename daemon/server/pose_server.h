@@ -9,6 +9,7 @@
 #include "daemon/server/asio_includes.h"
 
 #include "daemon/server/daemon_service.h"
+#include "daemon/server/log_rate_limiter.h"
 #include "daemon/server/pose_message.h"
 #include "daemon/server/pose_request_handler.h"
 #include "daemon/server/pose_server_counters.h"
@@ -83,6 +84,10 @@ class PoseServer : public std::enable_shared_from_this<PoseServer>, private Pose
   std::atomic<bool> stopped_{false};
   std::unordered_map<PoseSession*, std::shared_ptr<PoseSession>> sessions_;
   std::size_t open_sessions_ = 0;
+  // Errors from clients are logged at most once per 10 s per kind, with the count of those not logged.
+  LogRateLimiter rejected_log_;
+  LogRateLimiter dropped_log_;
+  LogRateLimiter bad_request_log_;
 };
 
 }  // namespace wsdf::daemon

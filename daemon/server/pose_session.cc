@@ -65,6 +65,7 @@ void PoseSession::Send(Line line) {
   if (closed_ || line == nullptr || line->empty()) return;
   if (buffered_bytes_ + line->size() > limits_.max_buffer_bytes) {
     counters_->clients_dropped_slow.fetch_add(1, std::memory_order_relaxed);
+    dropped_slow_ = true;
     Close();
     return;
   }

@@ -46,6 +46,8 @@ class PoseSession : public std::enable_shared_from_this<PoseSession> {
   void Close();
 
   bool closed() const { return closed_; }
+  /// True when the session was closed because its write buffer overflowed.
+  bool dropped_slow() const { return dropped_slow_; }
   bool subscribed() const { return subscribed_; }
 
  private:
@@ -73,6 +75,7 @@ class PoseSession : public std::enable_shared_from_this<PoseSession> {
   bool waiting_writable_ = false;
   std::vector<boost::asio::const_buffer> write_buffers_;
   bool closed_ = false;
+  bool dropped_slow_ = false;
 
   bool subscribed_ = false;
   std::chrono::steady_clock::duration min_interval_{};
