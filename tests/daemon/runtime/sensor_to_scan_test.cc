@@ -1,0 +1,197 @@
+// The sensor-to-scan stage on real data: the Helios-16P capture (LiDAR only) and an RS-16 + CAN recording
+// synthesised from the real CSAIL log, fed in time order as the daemon's pipeline feeds it.
+#include "daemon/runtime/sensor_to_scan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "daemon/config/can_config_loader.h"
+#include "drivers/can/candump_log_reader.h"
+#include "drivers/carmen/carmen_log_reader.h"
+#include "drivers/robosense/pcap_packet_source.h"
+#include "drivers/robosense/robosense_driver.h"
+#include "tools/synth/recording_synthesis.h"
+
+namespace wsdf::runtime {
+namespace {
+
+const std::filesystem::path kData = WSDF_TEST_DATA_DIR;
+const std::filesystem::path kCanMap = std::filesystem::path(WSDF_SOURCE_DIR) / "config/can/example.yaml";
+
+std::vector<LidarFrame> ReadFrames(const std::filesystem::path& pcap, robosense::RoboSenseModel model) {
+  std::vector<LidarFrame> frames;
+  robosense::RoboSenseDriverOptions options;
+  options.model = model;
+  robosense::RoboSenseDriver driver(options, [&](LidarFrame&& frame) { frames.push_back(std::move(frame)); });
+  PcapSourceOptions source_options;
+  source_options.rate = 0.0;
+  std::string error;
+  auto source = PcapPacketSource::Open(pcap.string(), source_options, &error);
+  EXPECT_NE(source, nullptr) << error;
+  if (!source) return frames;
+  EXPECT_EQ(source->Run([&](SensorTime t, std::uint16_t port, std::span<const std::uint8_t> payload) {
+    driver.OnPacket(port, payload, t);
+  }),
+            "");
+  driver.Flush();
+  return frames;
+}
+
+SensorToScanOptions RingSelection() {
+  SensorToScanOptions options;
+  options.projection.mode = ProjectionMode::kRingSelection;
+  options.projection.rings = {7, 8};
+  options.projection.beams = 720;
+  options.projection.max_range_m = 81.0;
+  return options;
+}
+
+TEST(SensorToScanTest, HeliosCaptureGivesLidarOnlyScansOfTheStaticScene) {
+  const std::vector<LidarFrame> frames =
+      ReadFrames(kData / "robosense/helios16p.pcap", robosense::RoboSenseModel::kHelios16P);
+  ASSERT_GE(frames.size(), 5u);
+  SensorToScan stage(RingSelection(), nullptr);  // Helios-16P rings 7 and 8 are its -1° and +1° lasers.
+  EXPECT_FALSE(stage.has_odometry_input());
+  ProjectedScan scan;
+  std::vector<LaserScan> scans;
+  for (const LidarFrame& frame : frames) {
+    if (!stage.AddLidarFrame(frame, &scan)) continue;
+    EXPECT_FALSE(scan.T_odom_base);
+    EXPECT_EQ(scan.projection.deskewed, 0u);
+    EXPECT_GT(scan.scan.stamp, frame.stamp);  // Stamped at the frame's last point.
+    EXPECT_LT(ToSeconds(scan.scan.stamp - frame.stamp), 0.11);
+    scans.push_back(scan.scan);
+  }
+  EXPECT_EQ(stage.stats().frames, frames.size());
+  EXPECT_EQ(stage.stats().scans + stage.stats().sparse_frames, frames.size());
+  EXPECT_EQ(stage.stats().scans_without_odometry, stage.stats().scans);
+  ASSERT_GE(scans.size(), 4u);
+  // A static scene: two full rotations see the same ranges in most bins (within a few centimetres).
+  const LaserScan& a = scans[scans.size() - 2];
+  const LaserScan& b = scans.back();
+  std::size_t both = 0, same = 0;
+  for (std::size_t i = 0; i < a.ranges_m.size(); ++i) {
+    if (double{a.ranges_m[i]} >= a.range_max_m || double{b.ranges_m[i]} >= b.range_max_m) continue;
+    ++both;
+    same += std::abs(a.ranges_m[i] - b.ranges_m[i]) < 0.05f ? 1u : 0u;
+  }
+  std::printf("bins with a return in both rotations: %zu, same within 5 cm: %zu\n", both, same);
+  EXPECT_GT(both, 200u);  // Measured: 230 of 720 bins (much of the scene is beyond the ±1° lasers).
+  // Measured: 216 of 230.
+  EXPECT_GT(static_cast<double>(same), 0.9 * static_cast<double>(both));
+}
+
+class SensorToScanSynthTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wsdf_s2s_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    std::filesystem::create_directories(dir_);
+    request_.carmen_log = kData / "carmen/mit-csail.clf";
+    request_.pcap = dir_ / "synth.pcap";
+    request_.candump = dir_ / "synth.log";
+    request_.can_map = kCanMap;
+    request_.first_scan = 55;  // The robot turns and drives over scans 55..74.
+    request_.max_scans = 20;
+    synth::SynthesisReport report;
+    std::string error;
+    ASSERT_TRUE(synth::SynthesiseRecording(request_, &report, &error)) << error;
+    std::vector<std::string> errors;
+    can_ = LoadCanConfig(kCanMap, &errors);
+    ASSERT_TRUE(can_) << errors.front();
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::vector<can::CanFrame> ReadCan() {
+    std::vector<can::CanFrame> frames;
+    std::string error;
+    auto reader = can::CandumpLogReader::Open(request_.candump, &error);
+    EXPECT_NE(reader, nullptr) << error;
+    while (reader && true) {
+      const auto record = reader->Next();
+      if (!record) break;
+      frames.push_back(record->frame);
+    }
+    return frames;
+  }
+
+  std::filesystem::path dir_;
+  synth::SynthesisRequest request_;
+  std::optional<CanConfig> can_;
+};
+
+TEST_F(SensorToScanSynthTest, CanOdometryDeskewsTheScansAndGivesTheirOdometryPose) {
+  const std::vector<LidarFrame> frames = ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16);
+  const std::vector<can::CanFrame> can_frames = ReadCan();
+  ASSERT_GE(frames.size(), 30u);
+  ASSERT_GT(can_frames.size(), 100u);
+  SensorToScan stage(RingSelection(), &*can_);
+  ASSERT_TRUE(stage.has_odometry_input());
+  SensorToScan lidar_only(RingSelection(), nullptr);
+  // As in the daemon: a frame is complete when the next rotation begins, by which time the CAN frames of
+  // its last milliseconds have arrived.
+  std::size_t next_can = 0;
+  std::vector<Pose2D> T_odom_base;
+  std::vector<double> deskew_shifts_m;
+  ProjectedScan scan, raw;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const SensorTime complete_at = f + 1 < frames.size() ? frames[f + 1].stamp : SensorTime::max();
+    while (next_can < can_frames.size() && can_frames[next_can].stamp <= complete_at)
+      stage.AddCanFrame(can_frames[next_can++]);
+    const bool made = stage.AddLidarFrame(frames[f], &scan);
+    ASSERT_EQ(made, lidar_only.AddLidarFrame(frames[f], &raw)) << "frame " << f;
+    if (!made) continue;
+    ASSERT_TRUE(scan.T_odom_base) << "frame " << f;
+    if (f > 0) {  // The first frame starts before the first wheel sample.
+      EXPECT_EQ(scan.projection.deskewed, scan.projection.binned + scan.projection.dropped_by_range)
+          << "frame " << f;
+    }
+    T_odom_base.push_back(*scan.T_odom_base);
+    for (std::size_t i = 0; i < scan.scan.ranges_m.size(); ++i) {
+      if (double{scan.scan.ranges_m[i]} < 10.0 && double{raw.scan.ranges_m[i]} < 10.0)
+        deskew_shifts_m.push_back(double{std::abs(scan.scan.ranges_m[i] - raw.scan.ranges_m[i])});
+    }
+  }
+  EXPECT_EQ(stage.stats().scans_without_odometry, 0u);
+  EXPECT_EQ(stage.stats().deskewed_scans, stage.stats().scans);
+  EXPECT_GT(stage.stats().wheel_samples, 100u);
+  EXPECT_GT(stage.stats().imu_samples, 100u);
+  EXPECT_EQ(stage.decoder_stats()->unknown_id, 0u);
+  ASSERT_GE(T_odom_base.size(), 30u);
+  // The robot drove ~1.5 m and turned ~2 rad (see the synthesiser round-trip test): the odometry poses at the
+  // scan stamps follow it, and de-skew moved points of the turning robot by centimetres.
+  const Pose2D motion = T_odom_base.front().inverse() * T_odom_base.back();
+  EXPECT_GT(motion.translation().norm(), 0.5);
+  EXPECT_GT(std::abs(motion.yaw()), 0.5);
+  ASSERT_GT(deskew_shifts_m.size(), 1000u);
+  std::sort(deskew_shifts_m.begin(), deskew_shifts_m.end());
+  const double p50_m = deskew_shifts_m[deskew_shifts_m.size() / 2];
+  const double p90_m = deskew_shifts_m[deskew_shifts_m.size() * 9 / 10];
+  std::printf("de-skew shift of the ranges: p50 %.4f m, p90 %.4f m\n", p50_m, p90_m);
+  EXPECT_GT(p90_m, 0.01);
+  EXPECT_LT(p50_m, 0.2);
+}
+
+TEST_F(SensorToScanSynthTest, OdometryIsExtrapolatedOnlyAShortWayPastTheNewestCanSample) {
+  const std::vector<can::CanFrame> can_frames = ReadCan();
+  ASSERT_FALSE(can_frames.empty());
+  SensorToScanOptions options = RingSelection();
+  options.max_extrapolation_s = 0.05;
+  SensorToScan stage(options, &*can_);
+  for (const can::CanFrame& frame : can_frames) stage.AddCanFrame(frame);
+  const SensorTime last = can_frames.back().stamp;
+  EXPECT_TRUE(stage.OdometryAt(last - std::chrono::milliseconds(100)));
+  EXPECT_TRUE(stage.OdometryAt(last + std::chrono::milliseconds(30)));
+  EXPECT_FALSE(stage.OdometryAt(last + std::chrono::milliseconds(200)));
+  EXPECT_FALSE(stage.OdometryAt(can_frames.front().stamp - std::chrono::seconds(10)));
+  EXPECT_GE(stage.stats().extrapolated_poses, 1u);
+}
+
+}  // namespace
+}  // namespace wsdf::runtime
