@@ -66,6 +66,19 @@ void YamlFields::Read(const std::string& key, std::string* value) {
   if (!Convert(*node, value)) Error(key, "expected a string");
 }
 
+void YamlFields::Read(const std::string& key, std::vector<int>* values) {
+  const std::optional<YAML::Node> node = Take(key);
+  if (!node) return;
+  if (!node->IsSequence()) return Error(key, "expected a list of integers");
+  std::vector<int> parsed;
+  for (const YAML::Node& item : *node) {
+    int value = 0;
+    if (!Convert(item, &value)) return Error(key, "expected a list of integers");
+    parsed.push_back(value);
+  }
+  *values = std::move(parsed);
+}
+
 void YamlFields::ReadDegrees(const std::string& key, double* value_rad) {
   if (!node_.IsMap() || !node_[key].IsDefined() || node_[key].IsNull()) {
     used_.insert(key);

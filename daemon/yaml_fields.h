@@ -23,6 +23,8 @@ class YamlFields {
   void Read(const std::string& key, int* value);
   void Read(const std::string& key, bool* value);
   void Read(const std::string& key, std::string* value);
+  /// A sequence of integers, e.g. `[7, 8]`.
+  void Read(const std::string& key, std::vector<int>* values);
   /// An angle given in degrees in the file, stored in radians.
   void ReadDegrees(const std::string& key, double* value_rad);
   /// The nested mapping at `key` (empty if absent).

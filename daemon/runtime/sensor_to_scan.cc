@@ -13,13 +13,6 @@ constexpr double kVelocityWindowS = 0.02;
 
 }  // namespace
 
-std::string SensorToScanOptions::Validate() const {
-  if (std::string error = projection.Validate(); !error.empty()) return "projection: " + error;
-  if (!std::isfinite(max_extrapolation_s) || max_extrapolation_s < 0.0 || max_extrapolation_s > 1.0)
-    return "max_extrapolation_s must be in [0, 1]";
-  return "";
-}
-
 SensorToScan::SensorToScan(const SensorToScanOptions& options, const CanConfig* can)
     : options_(options), projector_(options.projection) {
   assert(options_.Validate().empty());

@@ -13,26 +13,12 @@
 #include "core/scan_projection/scan_projector.h"
 #include "core/scan_projection/timed_point3d.h"
 #include "daemon/config/can_config.h"
+#include "daemon/runtime/sensor_to_scan_options.h"
 #include "drivers/can/can_frame.h"
 #include "drivers/can/can_message_decoder.h"
 #include "drivers/robosense/lidar_frame.h"
 
 namespace wsdf::runtime {
-
-/// Options of SensorToScan.
-struct SensorToScanOptions {
-  /// 3D → 2D projection (ring selection or height band, mount, bins, de-skew).
-  ScanProjectionOptions projection;
-  /// Odometry poses are extrapolated at the newest odometry velocity for at most this long past the newest
-  /// wheel sample (CAN messages of the frame's last milliseconds may still be in flight), seconds.
-  double max_extrapolation_s = 0.05;
-  /// Frames with fewer points than this in bins are not turned into scans (counted), e.g. the partial
-  /// first rotation of a stream or a frame of a LiDAR that lost most packets.
-  std::uint64_t min_binned_points = 100;
-
-  /// Empty when valid, otherwise what is wrong.
-  std::string Validate() const;
-};
 
 /// One planar scan made from one LiDAR frame: in the BASE frame (x forward, y left), stamped at the frame's
 /// last point, with the odometry pose at that stamp when CAN odometry covers it.

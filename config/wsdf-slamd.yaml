@@ -1,0 +1,73 @@
+# wsdf-slamd configuration (loaded by daemon/config/daemon_config_loader). Every key is optional; the values
+# below are the defaults. Units are in the key names; angles are degrees. Unknown keys and out-of-range
+# values are errors naming the key path, reported before any socket is opened (`wsdf-slamd --check-config`).
+
+state:
+  directory: /var/lib/wsdf-slam  # maps and trajectories go here only (systemd StateDirectory=wsdf-slam)
+  final_map_name: last           # saved at SIGTERM/SIGINT as last.pgm/.yaml/.png and last.tum
+  save_on_exit: true
+
+lidar:                           # RoboSense LiDAR over UDP
+  model: rs16                    # rs16 | helios16p
+  bind_address: 0.0.0.0          # local address of the MSOP/DIFOP sockets
+  msop_port: 6699                # point packets (0 = any free port, tests only)
+  difop_port: 7788               # device info packets
+  receive_buffer_bytes: 4194304  # SO_RCVBUF request (capped by net.core.rmem_max)
+  multicast_group: ""            # IPv4 group to join; "" = unicast/broadcast
+  data_timeout_s: 1.0            # UDP source reports a timeout after this long without MSOP
+  time_source: host              # host (receive time; unsynchronised LiDARs) | packet (PTP/GPS-synchronised)
+  split_azimuth_deg: 0.0         # frames start where the azimuth crosses this angle, [0, 360)
+  min_range_m: 0.0               # 0 = the model's valid range
+  max_range_m: 0.0
+  calibration_file: ""           # optional angle file; "" = DIFOP angles
+
+projection:                      # 3D frame -> planar scan in the base frame (core/scan_projection)
+  mode: height_band              # height_band | ring_selection
+  rings: [7, 8]                  # ring_selection: the RS-16's -1 deg and +1 deg lasers
+  z_min_m: 0.2                   # height_band: lowest point kept, metres above the ground (base frame)
+  z_max_m: 2.0                   # height_band: highest point kept
+  beams: 1800                    # angular bins over 360 deg (0.2 deg)
+  min_range_m: 0.4               # horizontal range limits from the base origin
+  max_range_m: 100.0
+  # T_base_sensor; z_m is not the default (0): measure your mount
+  mount: {x_m: 0.0, y_m: 0.0, z_m: 0.5, roll_deg: 0.0, pitch_deg: 0.0, yaw_deg: 0.0}
+  deskew:
+    drop_points_without_pose: false  # points without an odometry pose: false = kept as measured
+    pose_sample_interval_s: 0.001    # odometry queried at most this often across a sweep
+  max_extrapolation_s: 0.05      # odometry extrapolated at most this far past the newest wheel sample
+  min_binned_points: 100         # sparser frames (the partial first one) are dropped, counted
+
+can:                             # IMU + wheel odometry over SocketCAN
+  enabled: true                  # false = LiDAR only
+  config_file: can/example.yaml  # message map and odometry model; relative to this file
+  interface: ""                  # overrides socket.interface of config_file: can0, vcan0, ... or
+                                 # unix:PATH = TEST-ONLY input, an AF_UNIX datagram socket bound at PATH that
+                                 # receives 16-byte can_frame / 72-byte canfd_frame images (wsdf-replay)
+  silent_timeout_s: 1.0          # no CAN frame for this long: LiDAR-only until frames come back
+
+front_end:                       # the same section as config/wsdf.yaml (daemon/front_end_config); the
+  kind: wsdf-lm                  # scans are in the base frame, so sensor_pose must stay zero here
+  use_odometry: true
+
+pose_server:                     # daemon/server (docs/PROTOCOL.md)
+  unix_socket_path: /run/wsdf-slamd/pose.sock   # systemd RuntimeDirectory=wsdf-slamd
+  unix_socket_mode: "0660"
+  tcp_enabled: true
+  tcp_bind_address: 127.0.0.1    # loopback; another address only when set here
+  tcp_port: 7447
+  max_clients: 128
+  max_request_line_bytes: 4096
+  max_client_buffer_bytes: 262144
+  max_subscribe_rate_hz: 100.0
+
+runtime:
+  sensor_queue_capacity: 256     # LiDAR + CAN events to the front-end; full: oldest dropped (counted)
+  back_end_queue_capacity: 256   # scans to the back-end; full: oldest dropped (counted)
+  front_end_priority: 50         # SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal
+  lock_memory: true              # mlockall when permitted (LimitMEMLOCK=infinity)
+  status_interval_s: 60.0        # a status line in the log this often
+  lidar_silent_timeout_s: 2.0    # no LiDAR frame for this long: reported, the watchdog is no longer fed
+  startup_timeout_s: 30.0        # READY=1 waits for the first scan; after this long a warning is logged
+  shutdown_timeout_s: 20.0       # bound on draining and the final map save
+  log_burst: 5                   # bad-input messages per category and window; the rest are counted
+  log_window_s: 10.0

@@ -1,0 +1,76 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/front_end.h"
+#include "daemon/config/can_config.h"
+#include "daemon/runtime/sensor_to_scan_options.h"
+#include "daemon/server/pose_server_options.h"
+#include "drivers/robosense/robosense_driver.h"
+#include "drivers/robosense/udp_packet_source.h"
+
+namespace wsdf {
+
+/// Where the CAN odometry comes from.
+struct CanInputConfig {
+  /// false: LiDAR only (no de-skew, no odometry prediction).
+  bool enabled = true;
+  /// The CAN configuration file (config/can/*.yaml schema); relative paths are relative to the daemon's
+  /// configuration file.
+  std::filesystem::path config_file = "can/example.yaml";
+  /// Overrides the CAN file's socket.interface when not empty: `can0`, `vcan0`, ... or `unix:PATH`, the
+  /// test-only input (an AF_UNIX datagram socket bound at PATH receiving can_frame / canfd_frame images).
+  std::string interface;
+  /// No CAN frame for this long: the daemon runs LiDAR-only (status says so) until frames come back, s.
+  double silent_timeout_s = 1.0;
+  /// The loaded CAN configuration (from config_file, with `interface` applied).
+  CanConfig can;
+};
+
+/// Threads, queues and supervision.
+struct RuntimeConfig {
+  /// Sensor events (LiDAR frames, CAN frames) queued for the front-end; full: the oldest is dropped.
+  int sensor_queue_capacity = 256;
+  /// Scans queued for the back-end; full: the oldest is dropped.
+  int back_end_queue_capacity = 256;
+  /// SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal scheduling.
+  int front_end_priority = 50;
+  /// mlockall(MCL_CURRENT | MCL_FUTURE) at start (when permitted).
+  bool lock_memory = true;
+  /// A status line is logged this often, seconds.
+  double status_interval_s = 60.0;
+  /// No LiDAR frame for this long: reported as silent (status, log) and the watchdog is no longer fed, s.
+  double lidar_silent_timeout_s = 2.0;
+  /// The LiDAR must deliver within this long after start, else the daemon reports it and waits on, s.
+  double startup_timeout_s = 30.0;
+  /// Bound on the final work at shutdown (draining the queues and saving the map), seconds.
+  double shutdown_timeout_s = 20.0;
+  /// Limit on logged messages about bad external input, per category and window.
+  int log_burst = 5;
+  double log_window_s = 10.0;
+};
+
+/// Where the daemon keeps its state.
+struct StateConfig {
+  /// Maps and trajectories are written here only (systemd StateDirectory=wsdf-slam).
+  std::filesystem::path directory = "/var/lib/wsdf-slam";
+  /// Name of the map saved at shutdown ([A-Za-z0-9_-]{1,64}): <name>.pgm/.yaml/.png and <name>.tum.
+  std::string final_map_name = "last";
+  /// Save the map at shutdown.
+  bool save_on_exit = true;
+};
+
+/// The whole configuration of wsdf-slamd (config/wsdf-slamd.yaml documents every key). Value type.
+struct DaemonConfig {
+  StateConfig state;
+  robosense::RoboSenseDriverOptions lidar;
+  UdpSourceOptions udp;
+  runtime::SensorToScanOptions projection;
+  CanInputConfig can;
+  FrontEndOptions front_end;
+  daemon::PoseServerOptions pose_server;
+  RuntimeConfig runtime;
+};
+
+}  // namespace wsdf

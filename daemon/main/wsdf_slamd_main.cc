@@ -1,0 +1,50 @@
+// wsdf-slamd: live RoboSense LiDAR + CAN odometry in, poses out (see config/wsdf-slamd.yaml,
+// systemd/wsdf-slamd.service and docs/PROTOCOL.md).
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "daemon/config/daemon_config_loader.h"
+#include "daemon/runtime/daemon_logging.h"
+#include "daemon/runtime/pipeline.h"
+#include "daemon/runtime/supervisor.h"
+
+int main(int argc, char** argv) {
+  std::string config_path = "/etc/wsdf-slam/wsdf-slamd.yaml", state_dir;
+  bool version = false, check_config = false;
+  CLI::App app{"wsdf-slamd: 2D LiDAR SLAM daemon (RoboSense over UDP, odometry over CAN, poses on a socket)"};
+  app.add_option("--config", config_path, "Configuration file")->capture_default_str();
+  app.add_option("--state-dir", state_dir, "Overrides state.directory (maps and trajectories)");
+  app.add_flag("--version", version, "Print the version and exit");
+  app.add_flag("--check-config", check_config, "Check the configuration, print the effective values, exit");
+  CLI11_PARSE(app, argc, argv);
+  if (version) {
+    std::printf("wsdf-slamd %s\n", WSDF_VERSION);
+    return 0;
+  }
+  auto logger = wsdf::runtime::MakeDaemonLogger(wsdf::runtime::StderrIsJournal());
+  std::vector<std::string> errors;
+  std::optional<wsdf::DaemonConfig> config = wsdf::LoadDaemonConfig(config_path, &errors);
+  if (!config) {
+    for (const std::string& error : errors) logger->critical("config: {}", error);
+    return 2;
+  }
+  if (!state_dir.empty()) config->state.directory = state_dir;
+  if (check_config) {
+    std::printf("%s\n", wsdf::DescribeDaemonConfig(*config).c_str());
+    return 0;
+  }
+  logger->info("wsdf-slamd {} starting with {}", WSDF_VERSION, config_path);
+  std::istringstream effective(wsdf::DescribeDaemonConfig(*config));
+  for (std::string line; std::getline(effective, line);) logger->info("config: {}", line);
+  wsdf::runtime::Supervisor::BlockTerminationSignals();
+  wsdf::runtime::Pipeline pipeline(*config, logger);
+  if (const std::string error = pipeline.Start(); !error.empty()) {
+    logger->critical("cannot start: {}", error);
+    return 1;
+  }
+  return wsdf::runtime::Supervisor(config->runtime, &pipeline, logger).Run();
+}

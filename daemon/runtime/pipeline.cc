@@ -1,0 +1,442 @@
+#include "daemon/runtime/pipeline.h"
+
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <utility>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/post.hpp>
+#pragma GCC diagnostic pop
+
+#include "daemon/runtime/process_cpu_meter.h"
+#include "daemon/runtime/realtime_setup.h"
+#include "drivers/robosense/robosense_angle_file.h"
+
+namespace wsdf::runtime {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+std::int64_t SteadyNs(SteadyClock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+
+/// The covariance sent when the pose was not matched (a prediction): large, i.e. unknown.
+constexpr double kUnknownVariance = 1.0e4;
+
+std::uint64_t DriverRejections(const robosense::RoboSenseDriverStats& s) {
+  return s.msop_wrong_length + s.msop_wrong_header + s.msop_bad_block_flag + s.msop_bad_azimuth +
+         s.msop_bad_timestamp + s.difop_rejected + s.unknown_port;
+}
+
+}  // namespace
+
+/// What UpdateRates() remembers between calls (supervisor thread only).
+struct Pipeline::RateState {
+  SteadyClock::time_point last = SteadyClock::now();
+  std::uint64_t lidar_frames = 0, can_frames = 0, scans = 0;
+  ProcessCpuMeter cpu;
+  std::optional<boost::asio::executor_work_guard<boost::asio::io_context::executor_type>> work;
+};
+
+Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> logger)
+    : config_(config),
+      logger_(logger),
+      input_errors_(logger, RateLimitOptions{static_cast<std::uint32_t>(config.runtime.log_burst),
+                                             config.runtime.log_window_s}),
+      sensor_queue_(static_cast<std::size_t>(config.runtime.sensor_queue_capacity), DropPolicy::kDropOldest),
+      back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
+                                     config.front_end.scan_filter, config.front_end.wsdf_lm.map.resolution_m,
+                                     config.state.directory}),
+      rates_(std::make_unique<RateState>()) {}
+
+Pipeline::~Pipeline() {
+  if (started_) Stop();
+}
+
+std::string Pipeline::Start() {
+  start_time_ = SteadyClock::now();
+  std::optional<robosense::RoboSenseCalibration> calibration;
+  if (!config_.lidar.calibration_file.empty()) {
+    robosense::AngleFileResult file = robosense::LoadAngleFile(config_.lidar.calibration_file);
+    if (!file.calibration) return "lidar.calibration_file: " + file.error;
+    calibration = file.calibration;
+  }
+  driver_ = std::make_unique<robosense::RoboSenseDriver>(
+      config_.lidar, [this](LidarFrame&& frame) { OnLidarFrame(std::move(frame)); }, calibration);
+  udp_ = std::make_unique<UdpPacketSource>(
+      io_, config_.udp,
+      [this](SensorTime t, std::uint16_t port, std::span<const std::uint8_t> payload) {
+        last_packet_time_ = SteadyClock::now();
+        const std::uint64_t rejected_before = DriverRejections(driver_->stats());
+        driver_->OnPacket(port, payload, t);
+        const robosense::RoboSenseDriverStats stats = driver_->stats();
+        if (DriverRejections(stats) != rejected_before) {
+          input_errors_.Log(spdlog::level::warn, "lidar",
+                            "lidar: rejected a datagram of " + std::to_string(payload.size()) +
+                                " bytes to port " + std::to_string(port));
+        }
+        std::lock_guard lock(mutex_);
+        driver_stats_ = stats;
+      },
+      [this](UdpSourceStatus status) {
+        if (status == UdpSourceStatus::kTimeout && !stopping_)
+          logger_->warn("lidar: no MSOP datagram for {} s", config_.udp.data_timeout_s);
+      });
+  if (std::string error = udp_->Start(); !error.empty()) return "lidar: " + error;
+  const bool can_enabled = config_.can.enabled;
+  if (can_enabled) {
+    std::string error;
+    can_input_ = CanInput::Open(
+        io_, config_.can.can.EffectiveSocketOptions(),
+        [this](const can::CanFrame& frame) { OnCanFrame(frame); },
+        [this](const std::string& message) {
+          input_errors_.Log(spdlog::level::warn, "can", "can: " + message);
+        },
+        &error);
+    if (!can_input_) {
+      can_error_ = error;
+      logger_->error("can: {}; running LiDAR-only", error);
+    }
+  }
+  sensor_to_scan_ =
+      std::make_unique<SensorToScan>(config_.projection, can_enabled ? &config_.can.can : nullptr);
+  front_end_ = std::make_unique<FrontEnd>(config_.front_end);
+  if (config_.runtime.lock_memory) {
+    if (std::string error = LockAllMemory(); !error.empty())
+      logger_->warn("{}; memory stays pageable (allow it with LimitMEMLOCK=infinity)", error);
+  }
+  back_end_.Start();
+  front_end_thread_ = std::thread([this] { RunFrontEnd(); });
+  rates_->work.emplace(io_.get_executor());
+  io_heartbeat_ns_.store(SteadyNs(SteadyClock::now()));
+  io_thread_ = std::thread([this] { io_.run(); });
+  started_ = true;
+  return "";
+}
+
+void Pipeline::OnLidarFrame(LidarFrame&& frame) {
+  lidar_frames_.fetch_add(1, std::memory_order_relaxed);
+  SensorEvent event;
+  event.kind = SensorEvent::Kind::kLidar;
+  event.lidar = std::move(frame);
+  event.completed_at = last_packet_time_;
+  sensor_queue_.Push(std::move(event));
+}
+
+void Pipeline::OnCanFrame(const can::CanFrame& frame) {
+  can_frames_.fetch_add(1, std::memory_order_relaxed);
+  last_can_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+  SensorEvent event;
+  event.kind = SensorEvent::Kind::kCan;
+  event.can = frame;
+  sensor_queue_.Push(std::move(event));
+}
+
+void Pipeline::RunFrontEnd() {
+  if (config_.runtime.front_end_priority > 0) {
+    if (std::string error = MakeCurrentThreadRealtime(config_.runtime.front_end_priority); !error.empty()) {
+      logger_->warn(
+          "front-end thread: {}; running at normal priority (allow it with LimitRTPRIO or CAP_SYS_NICE)",
+          error);
+    } else {
+      logger_->info("front-end thread: SCHED_FIFO priority {}", config_.runtime.front_end_priority);
+    }
+  }
+  SensorEvent event;
+  for (;;) {
+    front_end_heartbeat_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+    if (sensor_queue_.PopFor(&event, std::chrono::milliseconds(100))) {
+      ProcessEvent(event);
+    } else if (sensor_queue_.closed() && sensor_queue_.size() == 0) {
+      return;
+    }
+  }
+}
+
+void Pipeline::ProcessEvent(SensorEvent& event) {
+  const auto accept = [](TimeOrderingStage* stage, OrderCounters* counters, SensorTime stamp) {
+    if (stage->Accept(stamp)) return true;
+    counters->out_of_order.store(stage->stats().out_of_order, std::memory_order_relaxed);
+    counters->duplicates.store(stage->stats().duplicates, std::memory_order_relaxed);
+    return false;
+  };
+  if (event.kind == SensorEvent::Kind::kCan) {
+    if (accept(&can_order_, &can_order_stats_, event.can.stamp)) sensor_to_scan_->AddCanFrame(event.can);
+    return;
+  }
+  if (!accept(&lidar_order_, &lidar_order_stats_, event.lidar.stamp)) return;
+  if (sensor_to_scan_->AddLidarFrame(event.lidar, &projected_)) ProcessScan(projected_, event.completed_at);
+}
+
+void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point completed_at) {
+  const auto t0 = SteadyClock::now();
+  const std::optional<FrontEndResult> result = front_end_->AddScan(scan.scan, scan.T_odom_base);
+  const auto t1 = SteadyClock::now();
+  front_end_time_.Add(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  if (!result) return;
+  if (!scan.T_odom_base) lidar_only_scans_.fetch_add(1, std::memory_order_relaxed);
+  Publish(*result, scan);
+  latency_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - completed_at).count());
+  scans_.fetch_add(1, std::memory_order_relaxed);
+  last_scan_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+  BackEndScan item;
+  item.stamp = scan.scan.stamp;
+  item.T_map_base = result->T_map_base;
+  item.inserted = result->inserted;
+  if (result->inserted) item.scan = scan.scan;
+  back_end_.Submit(std::move(item));
+}
+
+daemon::TrackingState Pipeline::StateFor(const FrontEndResult& result) {
+  if (relocalised_pending_.exchange(false)) return daemon::TrackingState::kRelocalised;
+  if (result.prediction == PredictionSource::kFirstScan) return daemon::TrackingState::kInitialising;
+  return result.matched ? daemon::TrackingState::kTracking : daemon::TrackingState::kLost;
+}
+
+void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) {
+  daemon::PoseMessage message;
+  message.sensor_stamp_ns = scan.scan.stamp.time_since_epoch().count();
+  message.host_stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count();
+  message.state = StateFor(result);
+  if (result.matched) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        message.covariance[static_cast<std::size_t>(3 * r + c)] = result.match.covariance(r, c);
+    const double kept = static_cast<double>(std::max<std::size_t>(result.filter.kept, 1));
+    message.match_score = std::min(1.0, static_cast<double>(result.match.points_in_map) / kept);
+  } else {
+    message.covariance = {kUnknownVariance, 0, 0, 0, kUnknownVariance, 0, 0, 0, kUnknownVariance};
+  }
+  {
+    std::lock_guard lock(mutex_);
+    const Pose2D T_map_base = T_user_map_ * result.T_map_base;
+    message.seq = ++seq_;
+    message.x_m = T_map_base.x();
+    message.y_m = T_map_base.y();
+    message.yaw_rad = T_map_base.yaw();
+    if (scan.T_odom_base) {
+      const Pose2D T_map_odom = T_map_base * scan.T_odom_base->inverse();
+      message.odom_x_m = T_map_odom.x();
+      message.odom_y_m = T_map_odom.y();
+      message.odom_yaw_rad = T_map_odom.yaw();
+    }
+    latest_pose_ = message;
+    latest_T_map_base_ = result.T_map_base;
+    front_end_stats_ = front_end_->stats();
+  }
+  if (pose_listener_) pose_listener_(message);
+}
+
+bool Pipeline::Stop() {
+  if (!started_.exchange(false)) return true;
+  stopping_ = true;
+  // 1. Stop the inputs on their own thread and wait until they are closed.
+  std::promise<void> inputs_closed;
+  boost::asio::post(io_, [this, &inputs_closed] {
+    udp_->Stop();
+    if (can_input_) can_input_->Stop();
+    inputs_closed.set_value();
+  });
+  inputs_closed.get_future().wait();
+  // 2. Drain the front-end.
+  sensor_queue_.Close();
+  if (front_end_thread_.joinable()) front_end_thread_.join();
+  // 3. Drain the back-end and save the map.
+  bool saved = true;
+  if (config_.state.save_on_exit) {
+    std::promise<daemon::ServiceReply> reply;
+    Pose2D T_user_map;
+    {
+      std::lock_guard lock(mutex_);
+      T_user_map = T_user_map_;
+    }
+    back_end_.RequestSave(config_.state.final_map_name, T_user_map,
+                          [&reply](daemon::ServiceReply r) { reply.set_value(std::move(r)); });
+    std::future<daemon::ServiceReply> future = reply.get_future();
+    const auto bound = std::chrono::duration<double>(config_.runtime.shutdown_timeout_s);
+    if (future.wait_for(bound) != std::future_status::ready)
+      logger_->warn("final map save takes longer than shutdown_timeout_s ({} s)",
+                    config_.runtime.shutdown_timeout_s);
+    back_end_.StopAndDrain();
+    const daemon::ServiceReply r = future.get();
+    saved = r.ok;
+    if (r.ok) {
+      logger_->info("map saved: {} in {}", r.details.dump(), config_.state.directory.string());
+    } else {
+      logger_->error("final map save failed: {}", r.error);
+    }
+  } else {
+    back_end_.StopAndDrain();
+  }
+  // 4. Stop the io_context.
+  rates_->work.reset();
+  io_.stop();
+  if (io_thread_.joinable()) io_thread_.join();
+  return saved;
+}
+
+double Pipeline::SecondsSince(const std::atomic<std::int64_t>& steady_ns) {
+  const std::int64_t then = steady_ns.load(std::memory_order_relaxed);
+  if (then == 0) return INFINITY;
+  return static_cast<double>(SteadyNs(SteadyClock::now()) - then) * 1e-9;
+}
+
+PipelineHealth Pipeline::Health() const {
+  PipelineHealth health;
+  health.any_scan = scans_.load() > 0;
+  health.lidar_delivering = SecondsSince(last_scan_steady_ns_) < config_.runtime.lidar_silent_timeout_s;
+  health.can_delivering = SecondsSince(last_can_steady_ns_) < config_.can.silent_timeout_s;
+  health.front_end_alive = SecondsSince(front_end_heartbeat_ns_) < 1.0;
+  health.io_alive = SecondsSince(io_heartbeat_ns_) < 3.0;
+  return health;
+}
+
+void Pipeline::UpdateRates() {
+  boost::asio::post(io_, [this] { io_heartbeat_ns_.store(SteadyNs(SteadyClock::now())); });
+  const auto now = SteadyClock::now();
+  const double dt = std::chrono::duration<double>(now - rates_->last).count();
+  if (dt <= 0.0) return;
+  const std::uint64_t lidar = lidar_frames_.load(), can = can_frames_.load(), scans = scans_.load();
+  lidar_rate_hz_ = static_cast<double>(lidar - rates_->lidar_frames) / dt;
+  can_rate_hz_ = static_cast<double>(can - rates_->can_frames) / dt;
+  pose_rate_hz_ = static_cast<double>(scans - rates_->scans) / dt;
+  rates_->lidar_frames = lidar;
+  rates_->can_frames = can;
+  rates_->scans = scans;
+  rates_->last = now;
+  cpu_recent_ = rates_->cpu.Sample();
+  cpu_since_start_ = rates_->cpu.SinceStart();
+}
+
+std::optional<daemon::PoseMessage> Pipeline::LatestPose() const {
+  std::lock_guard lock(mutex_);
+  return latest_pose_;
+}
+
+std::string Pipeline::ModeName() const {
+  const PipelineHealth health = Health();
+  if (!health.lidar_delivering) return health.any_scan ? "lidar_silent" : "waiting_for_lidar";
+  if (!config_.can.enabled) return "lidar_only";
+  return health.can_delivering ? "lidar_and_can" : "lidar_only_can_silent";
+}
+
+nlohmann::json Pipeline::Status() const {
+  nlohmann::json status;
+  std::optional<daemon::PoseMessage> pose;
+  FrontEndStats fe;
+  robosense::RoboSenseDriverStats driver;
+  {
+    std::lock_guard lock(mutex_);
+    pose = latest_pose_;
+    fe = front_end_stats_;
+    driver = driver_stats_;
+  }
+  status["state"] = pose ? std::string(daemon::ToString(pose->state)) : std::string("initialising");
+  status["mode"] = ModeName();
+  status["uptime_s"] = std::chrono::duration<double>(SteadyClock::now() - start_time_).count();
+  status["lidar"] = {{"frames", lidar_frames_.load()},
+                     {"rate_hz", lidar_rate_hz_.load()},
+                     {"silent_s", SecondsSince(last_scan_steady_ns_)},
+                     {"datagrams", udp_ ? udp_->stats().datagrams.load() : 0},
+                     {"rejected_datagrams", DriverRejections(driver)},
+                     {"msop_packets", driver.msop_packets},
+                     {"packet_gaps", driver.packet_gaps},
+                     {"out_of_order_frames", lidar_order_stats_.out_of_order.load()},
+                     {"duplicate_frames", lidar_order_stats_.duplicates.load()}};
+  status["can"] = {{"enabled", config_.can.enabled},
+                   {"input", config_.can.enabled ? config_.can.can.socket.interface : std::string()},
+                   {"error", can_error_},
+                   {"frames", can_frames_.load()},
+                   {"rate_hz", can_rate_hz_.load()},
+                   {"silent_s", SecondsSince(last_can_steady_ns_)},
+                   {"out_of_order_frames", can_order_stats_.out_of_order.load()},
+                   {"duplicate_frames", can_order_stats_.duplicates.load()},
+                   {"lidar_only_scans", lidar_only_scans_.load()}};
+  const auto queue = [](const QueueCounters& c, std::size_t capacity) {
+    return nlohmann::json{{"capacity", capacity},
+                          {"pushed", c.pushed.load()},
+                          {"dropped", c.dropped.load()},
+                          {"high_water", c.high_water.load()}};
+  };
+  status["queues"] = {{"sensor", queue(sensor_queue_.counters(), sensor_queue_.capacity())},
+                      {"back_end", queue(back_end_.queue_counters(),
+                                         static_cast<std::size_t>(config_.runtime.back_end_queue_capacity))}};
+  const LatencySummary latency = latency_.Summary();
+  const LatencySummary fe_time = front_end_time_.Summary();
+  status["front_end"] = {{"scans", fe.scans},
+                         {"inserted", fe.inserted},
+                         {"matches_rejected", fe.matches_rejected},
+                         {"pose_rate_hz", pose_rate_hz_.load()},
+                         {"match_ms_p50", fe_time.p50_ms},
+                         {"match_ms_p99", fe_time.p99_ms}};
+  status["latency"] = {{"description", "datagram completing a LiDAR frame -> its pose published"},
+                       {"samples", latency.count},
+                       {"p50_ms", latency.p50_ms},
+                       {"p99_ms", latency.p99_ms},
+                       {"max_ms", latency.max_ms}};
+  status["back_end"] = {{"poses", back_end_.stats().poses.load()},
+                        {"scans_kept", back_end_.stats().scans_kept.load()},
+                        {"maps_saved", back_end_.stats().maps_saved.load()},
+                        {"save_failures", back_end_.stats().save_failures.load()},
+                        {"last_save_ms", back_end_.stats().last_save_ms.load()}};
+  status["cpu"] = {{"recent_fraction_of_one_core", cpu_recent_.load()},
+                   {"since_start_fraction_of_one_core", cpu_since_start_.load()}};
+  status["log_messages_suppressed"] = input_errors_.suppressed_total();
+  return status;
+}
+
+std::string Pipeline::StatusLine() const {
+  const nlohmann::json s = Status();
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "%s, %s: lidar %.1f Hz, can %.0f Hz, poses %.1f Hz, drops sensor %llu back-end %llu, "
+                "latency p50 %.2f ms p99 %.2f ms, cpu %.1f%%",
+                s["state"].get<std::string>().c_str(), s["mode"].get<std::string>().c_str(),
+                s["lidar"]["rate_hz"].get<double>(), s["can"]["rate_hz"].get<double>(),
+                s["front_end"]["pose_rate_hz"].get<double>(),
+                static_cast<unsigned long long>(s["queues"]["sensor"]["dropped"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(s["queues"]["back_end"]["dropped"].get<std::uint64_t>()),
+                s["latency"]["p50_ms"].get<double>(), s["latency"]["p99_ms"].get<double>(),
+                100.0 * s["cpu"]["recent_fraction_of_one_core"].get<double>());
+  return line;
+}
+
+void Pipeline::SaveMap(const std::string& name, daemon::ReplyCallback done) {
+  Pose2D T_user_map;
+  {
+    std::lock_guard lock(mutex_);
+    T_user_map = T_user_map_;
+  }
+  back_end_.RequestSave(name, T_user_map, std::move(done));
+}
+
+void Pipeline::Relocalise(daemon::ReplyCallback done) {
+  done(daemon::ServiceReply{false, "relocalisation not available: no saved map loaded", {}});
+}
+
+void Pipeline::SetPose(double x_m, double y_m, double yaw_rad, daemon::ReplyCallback done) {
+  if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(yaw_rad)) {
+    done(daemon::ServiceReply{false, "set_pose: x, y and yaw must be finite numbers", {}});
+    return;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    if (!latest_T_map_base_) {
+      done(daemon::ServiceReply{false, "set_pose: no pose yet (waiting for the first LiDAR scan)", {}});
+      return;
+    }
+    // Re-anchors the map frame so that the latest pose becomes (x, y, yaw); later poses and saved maps
+    // follow.
+    T_user_map_ = Pose2D(x_m, y_m, yaw_rad) * latest_T_map_base_->inverse();
+  }
+  relocalised_pending_ = true;
+  done(daemon::ServiceReply{true, "", {{"x", x_m}, {"y", y_m}, {"yaw", yaw_rad}}});
+}
+
+}  // namespace wsdf::runtime

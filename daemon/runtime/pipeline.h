@@ -1,0 +1,157 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <boost/asio/io_context.hpp>
+#pragma GCC diagnostic pop
+
+#include <spdlog/logger.h>
+
+#include "core/front_end.h"
+#include "daemon/config/daemon_config.h"
+#include "daemon/runtime/back_end_worker.h"
+#include "daemon/runtime/bounded_queue.h"
+#include "daemon/runtime/can_input.h"
+#include "daemon/runtime/latency_recorder.h"
+#include "daemon/runtime/rate_limited_logger.h"
+#include "daemon/runtime/sensor_event.h"
+#include "daemon/runtime/sensor_to_scan.h"
+#include "daemon/runtime/time_ordering_stage.h"
+#include "daemon/server/daemon_service.h"
+#include "drivers/robosense/robosense_driver.h"
+#include "drivers/robosense/udp_packet_source.h"
+
+namespace wsdf::runtime {
+
+/// Liveness of the pipeline as the supervisor sees it.
+struct PipelineHealth {
+  bool lidar_delivering = false;  ///< A scan was produced within lidar_silent_timeout_s.
+  bool can_delivering = false;    ///< A CAN frame arrived within can.silent_timeout_s.
+  bool front_end_alive = false;   ///< The front-end thread ran its loop recently.
+  bool io_alive = false;          ///< The io_context thread ran a posted handler recently.
+  bool any_scan = false;          ///< At least one pose was published.
+};
+
+/// The running daemon: sensor I/O on an Asio io_context thread (UdpPacketSource → RoboSenseDriver, the CAN
+/// input, and whatever else is bound to io(), e.g. the pose server), the front-end on its own thread
+/// (SCHED_FIFO when permitted: time ordering → SensorToScan → FrontEnd → pose), and the back-end worker.
+/// Queues: sensor events → front-end (drop oldest), front-end → back-end (drop oldest), saves (refused when
+/// full). Implements DaemonService for the pose server. Start/Stop from one (the supervising) thread.
+class Pipeline : public daemon::DaemonService {
+ public:
+  using PoseListener = std::function<void(const daemon::PoseMessage&)>;
+
+  Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> logger);
+  ~Pipeline() override;
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  /// The io_context that Start() runs on its thread; bind servers to it before Start().
+  boost::asio::io_context& io() { return io_; }
+  /// Called on the front-end thread with every published pose (e.g. PoseServer::Publish). Before Start().
+  void SetPoseListener(PoseListener listener) { pose_listener_ = std::move(listener); }
+
+  /// Opens the sockets and starts the threads; an error message (nothing started) on failure.
+  std::string Start();
+  /// Stops the inputs, drains the queues through the front-end and back-end, saves the final map (when
+  /// configured), stops the io_context and joins every thread. Returns false when the final save failed.
+  bool Stop();
+
+  PipelineHealth Health() const;
+  /// One line for the log and STATUS=: state, rates, drops, latency, CPU.
+  std::string StatusLine() const;
+  /// Updates the rates and CPU figures; call about once a second from the supervisor.
+  void UpdateRates();
+
+  // DaemonService
+  std::optional<daemon::PoseMessage> LatestPose() const override;
+  nlohmann::json Status() const override;
+  void SaveMap(const std::string& name, daemon::ReplyCallback done) override;
+  void Relocalise(daemon::ReplyCallback done) override;
+  void SetPose(double x_m, double y_m, double yaw_rad, daemon::ReplyCallback done) override;
+
+  /// Ports the UDP source bound (resolves 0 in tests).
+  std::uint16_t msop_port() const { return udp_ ? udp_->bound_port(0) : 0; }
+
+ private:
+  void OnLidarFrame(LidarFrame&& frame);
+  void OnCanFrame(const can::CanFrame& frame);
+  void RunFrontEnd();
+  void ProcessEvent(SensorEvent& event);
+  void ProcessScan(const ProjectedScan& scan, std::chrono::steady_clock::time_point completed_at);
+  void Publish(const FrontEndResult& result, const ProjectedScan& scan);
+  daemon::TrackingState StateFor(const FrontEndResult& result);
+  std::string ModeName() const;
+  static double SecondsSince(const std::atomic<std::int64_t>& steady_ns);
+
+  DaemonConfig config_;
+  std::shared_ptr<spdlog::logger> logger_;
+  RateLimitedLogger input_errors_;
+  boost::asio::io_context io_;
+  std::unique_ptr<robosense::RoboSenseDriver> driver_;
+  std::unique_ptr<UdpPacketSource> udp_;
+  std::unique_ptr<CanInput> can_input_;
+  BoundedQueue<SensorEvent> sensor_queue_;
+  BackEndWorker back_end_;
+  PoseListener pose_listener_;
+  std::thread io_thread_;
+  std::thread front_end_thread_;
+  std::chrono::steady_clock::time_point start_time_;
+  std::chrono::steady_clock::time_point last_packet_time_;  // io thread only
+
+  // Front-end thread state.
+  std::unique_ptr<SensorToScan> sensor_to_scan_;
+  std::unique_ptr<FrontEnd> front_end_;
+  TimeOrderingStage lidar_order_;
+  TimeOrderingStage can_order_;
+  ProjectedScan projected_;
+
+  // Shared state.
+  std::atomic<bool> started_{false};
+  std::atomic<bool> relocalised_pending_{false};
+  struct OrderCounters {
+    std::atomic<std::uint64_t> out_of_order{0};
+    std::atomic<std::uint64_t> duplicates{0};
+  };
+  OrderCounters lidar_order_stats_;
+  OrderCounters can_order_stats_;
+  std::string can_error_;  // Set by Start() when the CAN input could not be opened.
+  std::atomic<bool> stopping_{false};
+  std::atomic<std::int64_t> last_scan_steady_ns_{0};
+  std::atomic<std::int64_t> last_can_steady_ns_{0};
+  std::atomic<std::int64_t> front_end_heartbeat_ns_{0};
+  std::atomic<std::int64_t> io_heartbeat_ns_{0};
+  std::atomic<std::uint64_t> lidar_frames_{0};
+  std::atomic<std::uint64_t> can_frames_{0};
+  std::atomic<std::uint64_t> scans_{0};
+  std::atomic<std::uint64_t> lidar_only_scans_{0};
+  std::atomic<double> lidar_rate_hz_{0.0};
+  std::atomic<double> can_rate_hz_{0.0};
+  std::atomic<double> pose_rate_hz_{0.0};
+  std::atomic<double> cpu_recent_{0.0};
+  std::atomic<double> cpu_since_start_{0.0};
+  LatencyRecorder latency_;
+  LatencyRecorder front_end_time_;
+  mutable std::mutex mutex_;  // Guards the members below.
+  std::optional<daemon::PoseMessage> latest_pose_;
+  std::optional<Pose2D> latest_T_map_base_;  // front-end map frame
+  Pose2D T_user_map_;                        // set_pose re-anchoring of the map frame
+  FrontEndStats front_end_stats_;
+  robosense::RoboSenseDriverStats driver_stats_;
+  std::uint64_t seq_ = 0;
+  // Supervisor (UpdateRates) state.
+  struct RateState;
+  std::unique_ptr<RateState> rates_;
+};
+
+}  // namespace wsdf::runtime

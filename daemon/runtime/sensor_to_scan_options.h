@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "core/scan_projection/scan_projection_options.h"
+
+namespace wsdf::runtime {
+
+/// Options of SensorToScan.
+struct SensorToScanOptions {
+  /// 3D → 2D projection (ring selection or height band, mount, bins, de-skew).
+  ScanProjectionOptions projection;
+  /// Odometry poses are extrapolated at the newest odometry velocity for at most this long past the newest
+  /// wheel sample (CAN messages of the frame's last milliseconds may still be in flight), seconds.
+  double max_extrapolation_s = 0.05;
+  /// Frames with fewer points than this in bins are not turned into scans (counted), e.g. the partial
+  /// first rotation of a stream or a frame of a LiDAR that lost most packets.
+  std::uint64_t min_binned_points = 100;
+
+  /// Empty when valid, otherwise what is wrong.
+  std::string Validate() const {
+    if (std::string error = projection.Validate(); !error.empty()) return "projection: " + error;
+    if (!std::isfinite(max_extrapolation_s) || max_extrapolation_s < 0.0 || max_extrapolation_s > 1.0)
+      return "max_extrapolation_s must be in [0, 1]";
+    return "";
+  }
+};
+
+}  // namespace wsdf::runtime
