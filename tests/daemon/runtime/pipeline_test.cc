@@ -1,0 +1,141 @@
+// The pipeline in-process on loopback: a synthesised RS-16 + CAN recording sent over UDP and the test-only
+// unix: CAN input, garbage datagrams, a silent CAN bus, the DaemonService calls.
+#include "daemon/runtime/pipeline.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <spdlog/sinks/null_sink.h>
+
+#include "daemon/config/daemon_config_loader.h"
+#include "tests/daemon/runtime/loopback_sender.h"
+#include "tests/daemon/runtime/test_recording.h"
+
+namespace wsdf::runtime {
+namespace {
+
+class PipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::TestDirectory("pipeline");
+    std::string error;
+    ASSERT_TRUE(recording_.Make(dir_, 20, &error)) << error;
+    ASSERT_TRUE(sender_.Load(recording_.pcap, recording_.candump, &error)) << error;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  DaemonConfig Config(bool can_enabled) {
+    const std::string yaml =
+        "state: {directory: " + (dir_ / "state").string() +
+        "}\n"
+        "lidar: {bind_address: 127.0.0.1, msop_port: " +
+        std::to_string(test::TestPort(0)) + ", difop_port: " + std::to_string(test::TestPort(1)) +
+        "}\n"
+        "projection: {mode: ring_selection, rings: [7, 8], beams: 720, max_range_m: 81.0}\n"
+        "can: {enabled: " +
+        (can_enabled ? "true" : "false") + ", config_file: " + WSDF_SOURCE_DIR +
+        "/config/can/example.yaml, interface: 'unix:" + (dir_ / "can.sock").string() +
+        "'}\n"
+        "runtime: {front_end_priority: 0, lock_memory: false}\n";
+    std::vector<std::string> errors;
+    std::optional<DaemonConfig> config = ParseDaemonConfig(yaml, dir_, &errors);
+    EXPECT_TRUE(config) << errors.front();
+    return config.value_or(DaemonConfig{});
+  }
+
+  static std::shared_ptr<spdlog::logger> Logger() {
+    return std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
+  }
+
+  void SendRecording(bool with_can) {
+    sender_.Send(2.0, test::TestPort(0), test::TestPort(1), with_can ? (dir_ / "can.sock").string() : "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // Let the last frames through.
+  }
+
+  static daemon::ServiceReply Call(const std::function<void(daemon::ReplyCallback)>& call) {
+    std::promise<daemon::ServiceReply> reply;
+    call([&reply](daemon::ServiceReply r) { reply.set_value(std::move(r)); });
+    return reply.get_future().get();
+  }
+
+  std::filesystem::path dir_;
+  test::TestRecording recording_;
+  test::LoopbackSender sender_;
+};
+
+TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
+  Pipeline pipeline(Config(true), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  EXPECT_FALSE(pipeline.LatestPose());
+  EXPECT_FALSE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(1, 2, 0, done); }).ok);
+  SendRecording(true);
+  pipeline.UpdateRates();
+  const nlohmann::json status = pipeline.Status();
+  std::printf("%s\n", pipeline.StatusLine().c_str());
+  EXPECT_EQ(status["mode"], "lidar_and_can") << status.dump(2);
+  EXPECT_GE(status["front_end"]["scans"].get<int>(), 30) << status.dump(2);
+  EXPECT_EQ(status["can"]["lidar_only_scans"].get<int>(), 0) << status.dump(2);
+  EXPECT_EQ(status["queues"]["sensor"]["dropped"].get<int>(), 0);
+  EXPECT_GT(status["latency"]["samples"].get<int>(), 0);
+  const std::optional<daemon::PoseMessage> pose = pipeline.LatestPose();
+  ASSERT_TRUE(pose);
+  EXPECT_GE(pose->seq, 30u);
+  EXPECT_EQ(pose->state, daemon::TrackingState::kTracking);
+  EXPECT_GT(pose->match_score, 0.5);
+
+  const daemon::ServiceReply relocalise =
+      Call([&](daemon::ReplyCallback done) { pipeline.Relocalise(done); });
+  EXPECT_FALSE(relocalise.ok);
+  EXPECT_EQ(relocalise.error, "relocalisation not available: no saved map loaded");
+  EXPECT_TRUE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(10.0, -5.0, 1.0, done); }).ok);
+  const daemon::ServiceReply saved = Call([&](daemon::ReplyCallback done) { pipeline.SaveMap("lab", done); });
+  ASSERT_TRUE(saved.ok) << saved.error;
+  for (const char* file : {"lab.pgm", "lab.yaml", "lab.png", "lab.tum"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
+  EXPECT_TRUE(pipeline.Stop());
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
+}
+
+TEST_F(PipelineTest, GarbageDatagramsAreCountedAndTheLidarStillWorks) {
+  Pipeline pipeline(Config(false), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  test::LoopbackSender::SendGarbage(test::TestPort(0), 200);
+  test::LoopbackSender::SendGarbage(test::TestPort(1), 50);
+  SendRecording(false);
+  const nlohmann::json status = pipeline.Status();
+  EXPECT_GE(status["lidar"]["rejected_datagrams"].get<int>(), 250) << status.dump(2);
+  EXPECT_GE(status["front_end"]["scans"].get<int>(), 30) << status.dump(2);
+  EXPECT_EQ(status["mode"], "lidar_only");
+  EXPECT_GT(status["log_messages_suppressed"].get<int>(), 0);
+  EXPECT_TRUE(pipeline.Stop());
+}
+
+TEST_F(PipelineTest, SilentCanBusDegradesToLidarOnly) {
+  Pipeline pipeline(Config(true), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  SendRecording(false);  // CAN input open, nothing sent on it.
+  const nlohmann::json status = pipeline.Status();
+  EXPECT_EQ(status["mode"], "lidar_only_can_silent") << status.dump(2);
+  EXPECT_GE(status["front_end"]["scans"].get<int>(), 30);
+  EXPECT_EQ(status["can"]["lidar_only_scans"], status["front_end"]["scans"]);
+  EXPECT_EQ(status["state"], "tracking");
+  EXPECT_TRUE(pipeline.Stop());
+}
+
+TEST_F(PipelineTest, SilentLidarIsReportedAndStopIsClean) {
+  Pipeline pipeline(Config(true), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(pipeline.Status()["mode"], "waiting_for_lidar");
+  EXPECT_TRUE(pipeline.Health().front_end_alive);
+  EXPECT_FALSE(pipeline.Health().any_scan);
+  EXPECT_TRUE(pipeline.Stop());  // Saves an empty map: still a valid map.
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.yaml"));
+}
+
+}  // namespace
+}  // namespace wsdf::runtime
