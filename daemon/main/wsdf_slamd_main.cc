@@ -11,6 +11,7 @@
 #include "daemon/runtime/daemon_logging.h"
 #include "daemon/runtime/pipeline.h"
 #include "daemon/runtime/supervisor.h"
+#include "daemon/server/pose_server.h"
 
 int main(int argc, char** argv) {
   std::string config_path = "/etc/wsdf-slam/wsdf-slamd.yaml", state_dir;
@@ -42,9 +43,21 @@ int main(int argc, char** argv) {
   for (std::string line; std::getline(effective, line);) logger->info("config: {}", line);
   wsdf::runtime::Supervisor::BlockTerminationSignals();
   wsdf::runtime::Pipeline pipeline(*config, logger);
-  if (const std::string error = pipeline.Start(); !error.empty()) {
-    logger->critical("cannot start: {}", error);
+  const auto server = wsdf::daemon::PoseServer::Create(pipeline.io(), config->pose_server, &pipeline);
+  pipeline.SetPoseListener([server](const wsdf::daemon::PoseMessage& pose) { server->PublishPose(pose); });
+  pipeline.SetStopHook([server] { server->Stop(); });
+  pipeline.AddStatusSection("pose_server", [server] { return server->CountersJson(); });
+  if (const std::string error = server->Start(); !error.empty()) {
+    logger->critical("cannot start the pose server: {}", error);
     return 1;
   }
+  if (const std::string error = pipeline.Start(); !error.empty()) {
+    logger->critical("cannot start: {}", error);
+    server->Stop();
+    return 1;
+  }
+  logger->info("pose server: unix {} tcp {}:{}", config->pose_server.unix_socket_path,
+               config->pose_server.tcp_enabled ? config->pose_server.tcp_bind_address : std::string("off"),
+               server->tcp_port());
   return wsdf::runtime::Supervisor(config->runtime, &pipeline, logger).Run();
 }

@@ -274,7 +274,8 @@ bool Pipeline::Stop() {
   } else {
     back_end_.StopAndDrain();
   }
-  // 4. Stop the io_context.
+  // 4. Stop the io_context (and what runs on it).
+  if (stop_hook_) stop_hook_();
   rates_->work.reset();
   io_.stop();
   if (io_thread_.joinable()) io_thread_.join();
@@ -388,6 +389,7 @@ nlohmann::json Pipeline::Status() const {
   status["cpu"] = {{"recent_fraction_of_one_core", cpu_recent_.load()},
                    {"since_start_fraction_of_one_core", cpu_since_start_.load()}};
   status["log_messages_suppressed"] = input_errors_.suppressed_total();
+  for (const auto& [key, provider] : status_sections_) status[key] = provider();
   return status;
 }
 

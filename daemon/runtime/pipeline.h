@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wnull-dereference"
@@ -60,6 +62,13 @@ class Pipeline : public daemon::DaemonService {
   boost::asio::io_context& io() { return io_; }
   /// Called on the front-end thread with every published pose (e.g. PoseServer::Publish). Before Start().
   void SetPoseListener(PoseListener listener) { pose_listener_ = std::move(listener); }
+  /// Called by Stop() after the final save, before the io_context stops (e.g. PoseServer::Stop). Before
+  /// Start().
+  void SetStopHook(std::function<void()> hook) { stop_hook_ = std::move(hook); }
+  /// Adds `status[key] = provider()` to Status() (e.g. the pose server's counters). Before Start().
+  void AddStatusSection(std::string key, std::function<nlohmann::json()> provider) {
+    status_sections_.emplace_back(std::move(key), std::move(provider));
+  }
 
   /// Opens the sockets and starts the threads; an error message (nothing started) on failure.
   std::string Start();
@@ -104,6 +113,8 @@ class Pipeline : public daemon::DaemonService {
   BoundedQueue<SensorEvent> sensor_queue_;
   BackEndWorker back_end_;
   PoseListener pose_listener_;
+  std::function<void()> stop_hook_;
+  std::vector<std::pair<std::string, std::function<nlohmann::json()>>> status_sections_;
   std::thread io_thread_;
   std::thread front_end_thread_;
   std::chrono::steady_clock::time_point start_time_;

@@ -93,7 +93,6 @@ int Supervisor::Run() {
   logger_->info("{} received: stopping", signal == SIGINT ? "SIGINT" : "SIGTERM");
   notifier_.Stopping();
   notifier_.Status("stopping: draining and saving the map");
-  pipeline_->UpdateRates();
   logger_->info("status: {}", pipeline_->StatusLine());
   const bool saved = pipeline_->Stop();
   logger_->info("stopped");

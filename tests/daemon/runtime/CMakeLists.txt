@@ -13,3 +13,10 @@ wsdf_add_gtest(NAME daemon_runtime_tests
     time_ordering_stage_test.cc
   LIBS wsdf_runtime_lib wsdf_runtime_test_util wsdf_synth)
 target_compile_definitions(daemon_runtime_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The real daemon process (notify protocol, SIGTERM, --check-config).
+wsdf_add_gtest(NAME daemon_process_tests
+  SOURCES daemon_process_test.cc
+  LIBS wsdf_runtime_test_util)
+target_compile_definitions(daemon_process_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(daemon_process_tests wsdf-slamd)
