@@ -1,0 +1,100 @@
+#include "daemon/config/daemon_config_loader.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+namespace wsdf {
+namespace {
+
+const std::filesystem::path kConfigDir = WSDF_CONFIG_DIR;
+
+std::string Joined(const std::vector<std::string>& errors) {
+  std::string all;
+  for (const std::string& e : errors) all += e + "\n";
+  return all;
+}
+
+TEST(DaemonConfigLoaderTest, EveryShippedDaemonConfigParsesWithEveryShippedCanFile) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> config = LoadDaemonConfig(kConfigDir / "wsdf-slamd.yaml", &errors);
+  ASSERT_TRUE(config) << Joined(errors);
+  EXPECT_EQ(config->lidar.msop_port, 6699);
+  EXPECT_EQ(config->pose_server.tcp_bind_address, "127.0.0.1");
+  EXPECT_EQ(config->can.can.socket.interface, "can0");
+  EXPECT_EQ(config->state.directory, "/var/lib/wsdf-slam");
+  for (const auto& entry : std::filesystem::directory_iterator(kConfigDir / "can")) {
+    if (entry.path().extension() != ".yaml") continue;
+    errors.clear();
+    const std::string yaml = "can: {config_file: " + entry.path().string() + ", interface: vcan0}\n";
+    const std::optional<DaemonConfig> with_can = ParseDaemonConfig(yaml, kConfigDir, &errors);
+    ASSERT_TRUE(with_can) << entry.path() << ": " << Joined(errors);
+    EXPECT_EQ(with_can->can.can.socket.interface, "vcan0");
+  }
+}
+
+TEST(DaemonConfigLoaderTest, TheEffectiveConfigIsDescribed) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> config =
+      ParseDaemonConfig("can: {enabled: false}\n", kConfigDir, &errors);
+  ASSERT_TRUE(config) << Joined(errors);
+  const std::string text = DescribeDaemonConfig(*config);
+  EXPECT_NE(text.find("msop_port: 6699"), std::string::npos) << text;
+  EXPECT_NE(text.find("front_end_priority: 50"), std::string::npos) << text;
+}
+
+TEST(DaemonConfigLoaderTest, UnknownKeysAreErrorsNamingTheirPath) {
+  std::vector<std::string> errors;
+  EXPECT_FALSE(
+      ParseDaemonConfig("can: {enabled: false}\nlidar: {msop_prot: 1}\nextra: 1\n", kConfigDir, &errors));
+  const std::string all = Joined(errors);
+  EXPECT_NE(all.find("lidar.msop_prot: unknown key"), std::string::npos) << all;
+  EXPECT_NE(all.find("extra: unknown key"), std::string::npos) << all;
+  errors.clear();
+  EXPECT_FALSE(
+      ParseDaemonConfig("can: {enabled: false}\nprojection: {mount: {z: 1}}\n", kConfigDir, &errors));
+  EXPECT_NE(Joined(errors).find("projection.mount.z: unknown key"), std::string::npos) << Joined(errors);
+  errors.clear();
+  EXPECT_FALSE(
+      ParseDaemonConfig("can: {enabled: false}\nfront_end: {wsdf_lm: {levles: 2}}\n", kConfigDir, &errors));
+  EXPECT_NE(Joined(errors).find("front_end.wsdf_lm.levles"), std::string::npos) << Joined(errors);
+  errors.clear();
+  EXPECT_FALSE(ParseDaemonConfig("can: {enabled: false}\npose_server: {tcp_prt: 1}\n", kConfigDir, &errors));
+  EXPECT_NE(Joined(errors).find("pose_server.tcp_prt"), std::string::npos) << Joined(errors);
+}
+
+TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"lidar: {msop_port: 70000}", "lidar.msop_port"},
+      {"lidar: {model: rs32}", "lidar.model"},
+      {"runtime: {front_end_priority: 100}", "runtime.front_end_priority"},
+      {"runtime: {sensor_queue_capacity: 1}", "runtime.sensor_queue_capacity"},
+      {"runtime: {lock_memory: maybe}", "runtime.lock_memory"},
+      {"projection: {rings: [7, 80]}", "projection.rings"},
+      {"projection: {mode: sideways}", "projection.mode"},
+      {"projection: {z_min_m: 3.0, z_max_m: 1.0}", "projection:"},
+      {"state: {final_map_name: ../etc}", "state.final_map_name"},
+      {"can: {silent_timeout_s: -1}", "can.silent_timeout_s"},
+      {"can: {config_file: missing.yaml}", "can.config_file"},
+      {"front_end: {sensor_pose: {x_m: 0.3}}", "front_end.sensor_pose"},
+      {"pose_server: {max_clients: -3}", "pose_server.max_clients"},
+  };
+  for (const auto& [yaml, path] : cases) {
+    std::vector<std::string> errors;
+    const std::string text = (yaml.starts_with("can:") ? "" : "can: {enabled: false}\n") + yaml + "\n";
+    EXPECT_FALSE(ParseDaemonConfig(text, kConfigDir, &errors)) << yaml;
+    EXPECT_NE(Joined(errors).find(path), std::string::npos) << yaml << " gave: " << Joined(errors);
+  }
+}
+
+TEST(DaemonConfigLoaderTest, BrokenYamlIsAnErrorNotAThrow) {
+  std::vector<std::string> errors;
+  EXPECT_FALSE(ParseDaemonConfig("lidar: [unclosed", kConfigDir, &errors));
+  ASSERT_FALSE(errors.empty());
+  errors.clear();
+  EXPECT_FALSE(ParseDaemonConfig("- a\n- b\n", kConfigDir, &errors));
+  EXPECT_FALSE(errors.empty());
+}
+
+}  // namespace
+}  // namespace wsdf
