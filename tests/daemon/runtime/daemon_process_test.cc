@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,10 +26,15 @@ namespace {
 
 const std::string kDaemon = std::string(WSDF_BINARY_DIR) + "/daemon/main/wsdf-slamd";
 
-/// Runs the daemon with `args` and the environment additions; returns its pid.
-pid_t Spawn(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+/// Runs the daemon with `args` and the environment additions (stderr to `stderr_file` when given); returns
+/// its pid.
+pid_t Spawn(const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const std::string& stderr_file = "") {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (!stderr_file.empty()) {
+      if (std::FILE* f = std::freopen(stderr_file.c_str(), "w", stderr); f == nullptr) _exit(126);
+    }
     for (const std::string& e : env) putenv(const_cast<char*>(e.c_str()));
     setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);
     std::vector<char*> argv{const_cast<char*>(kDaemon.c_str())};
@@ -143,6 +149,18 @@ TEST_F(DaemonProcessTest, CheckConfigAcceptsTheShippedFileAndRejectsABadOne) {
   std::ofstream(dir_ / "bad.yaml") << "runtime: {front_end_priority: 120}\n";
   EXPECT_EQ(RunToExit({"--config", (dir_ / "bad.yaml").string(), "--check-config"}), 2);
   EXPECT_EQ(RunToExit({"--config", (dir_ / "missing.yaml").string()}), 2);
+}
+
+TEST_F(DaemonProcessTest, UnderJournaldLinesCarrySyslogPrioritiesAndNoTimestamps) {
+  std::ofstream(dir_ / "bad.yaml") << "lidar: {msop_port: -1}\n";
+  const std::string err = (dir_ / "stderr.txt").string();
+  EXPECT_EQ(ExitCode(Spawn({"--config", (dir_ / "bad.yaml").string()}, {"JOURNAL_STREAM=8:1234"}, err)), 2);
+  std::ifstream in(err);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_TRUE(line.starts_with("<2>config: ")) << line;  // critical = LOG_CRIT, no timestamp, no colour codes
+  EXPECT_NE(line.find("lidar.msop_port"), std::string::npos) << line;
+  EXPECT_EQ(line.find('\x1b'), std::string::npos);
 }
 
 }  // namespace
