@@ -94,6 +94,7 @@ std::string Pipeline::Start() {
         io_, config_.can.can.EffectiveSocketOptions(),
         [this](const can::CanFrame& frame) { OnCanFrame(frame); },
         [this](const std::string& message) {
+          can_rejected_.fetch_add(1, std::memory_order_relaxed);
           input_errors_.Log(spdlog::level::warn, "can", "can: " + message);
         },
         &error);
@@ -229,6 +230,8 @@ void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) 
     latest_pose_ = message;
     latest_T_map_base_ = result.T_map_base;
     front_end_stats_ = front_end_->stats();
+    sensor_to_scan_stats_ = sensor_to_scan_->stats();
+    if (const can::CanDecoderStats* decoder = sensor_to_scan_->decoder_stats()) can_decoder_stats_ = *decoder;
   }
   if (pose_listener_) pose_listener_(message);
 }
@@ -332,11 +335,15 @@ nlohmann::json Pipeline::Status() const {
   std::optional<daemon::PoseMessage> pose;
   FrontEndStats fe;
   robosense::RoboSenseDriverStats driver;
+  SensorToScanStats projection;
+  can::CanDecoderStats decoder;
   {
     std::lock_guard lock(mutex_);
     pose = latest_pose_;
     fe = front_end_stats_;
     driver = driver_stats_;
+    projection = sensor_to_scan_stats_;
+    decoder = can_decoder_stats_;
   }
   status["state"] = pose ? std::string(daemon::ToString(pose->state)) : std::string("initialising");
   status["mode"] = ModeName();
@@ -358,7 +365,18 @@ nlohmann::json Pipeline::Status() const {
                    {"silent_s", SecondsSince(last_can_steady_ns_)},
                    {"out_of_order_frames", can_order_stats_.out_of_order.load()},
                    {"duplicate_frames", can_order_stats_.duplicates.load()},
+                   {"rejected_datagrams", can_rejected_.load()},
+                   {"unknown_ids", decoder.unknown_id},
+                   {"bad_length", decoder.bad_length},
+                   {"imu_samples", projection.imu_samples},
+                   {"wheel_samples", projection.wheel_samples},
                    {"lidar_only_scans", lidar_only_scans_.load()}};
+  status["projection"] = {{"frames", projection.frames},
+                          {"scans", projection.scans},
+                          {"sparse_frames", projection.sparse_frames},
+                          {"deskewed_scans", projection.deskewed_scans},
+                          {"scans_without_odometry", projection.scans_without_odometry},
+                          {"extrapolated_poses", projection.extrapolated_poses}};
   const auto queue = [](const QueueCounters& c, std::size_t capacity) {
     return nlohmann::json{{"capacity", capacity},
                           {"pushed", c.pushed.load()},

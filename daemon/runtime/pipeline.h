@@ -144,6 +144,7 @@ class Pipeline : public daemon::DaemonService {
   std::atomic<std::int64_t> io_heartbeat_ns_{0};
   std::atomic<std::uint64_t> lidar_frames_{0};
   std::atomic<std::uint64_t> can_frames_{0};
+  std::atomic<std::uint64_t> can_rejected_{0};
   std::atomic<std::uint64_t> scans_{0};
   std::atomic<std::uint64_t> lidar_only_scans_{0};
   std::atomic<double> lidar_rate_hz_{0.0};
@@ -158,6 +159,8 @@ class Pipeline : public daemon::DaemonService {
   std::optional<Pose2D> latest_T_map_base_;  // front-end map frame
   Pose2D T_user_map_;                        // set_pose re-anchoring of the map frame
   FrontEndStats front_end_stats_;
+  SensorToScanStats sensor_to_scan_stats_;
+  can::CanDecoderStats can_decoder_stats_;
   robosense::RoboSenseDriverStats driver_stats_;
   std::uint64_t seq_ = 0;
   // Supervisor (UpdateRates) state.

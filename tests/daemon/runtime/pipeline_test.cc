@@ -2,8 +2,13 @@
 // unix: CAN input, garbage datagrams, a silent CAN bus, the DaemonService calls.
 #include "daemon/runtime/pipeline.h"
 
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <future>
 #include <thread>
@@ -123,6 +128,27 @@ TEST_F(PipelineTest, SilentCanBusDegradesToLidarOnly) {
   EXPECT_GE(status["front_end"]["scans"].get<int>(), 30);
   EXPECT_EQ(status["can"]["lidar_only_scans"], status["front_end"]["scans"]);
   EXPECT_EQ(status["state"], "tracking");
+  EXPECT_TRUE(pipeline.Stop());
+}
+
+TEST_F(PipelineTest, GarbageOnTheCanInputIsCountedAndTheCanStillWorks) {
+  Pipeline pipeline(Config(true), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  const int fd = socket(AF_UNIX, SOCK_DGRAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  const std::string path = (dir_ / "can.sock").string();
+  std::strncpy(address.sun_path, path.c_str(), sizeof(address.sun_path) - 1);
+  const std::uint8_t junk[5] = {1, 2, 3, 4, 5};
+  for (int i = 0; i < 20; ++i)
+    sendto(fd, junk, sizeof(junk), 0, reinterpret_cast<const sockaddr*>(&address), sizeof(address));
+  close(fd);
+  SendRecording(true);
+  const nlohmann::json status = pipeline.Status();
+  EXPECT_EQ(status["can"]["rejected_datagrams"].get<int>(), 20) << status.dump(2);
+  EXPECT_EQ(status["mode"], "lidar_and_can");
+  EXPECT_GT(status["can"]["wheel_samples"].get<int>(), 100);
+  EXPECT_EQ(status["can"]["lidar_only_scans"].get<int>(), 0);
   EXPECT_TRUE(pipeline.Stop());
 }
 
