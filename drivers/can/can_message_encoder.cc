@@ -38,22 +38,31 @@ std::optional<CanFrame> Fill(const CanMessageSpec& spec, SensorTime stamp,
   return frame;
 }
 
-std::optional<std::uint64_t> RawFromSi(const CanSignal& signal, std::optional<double> value_si,
-                                       std::string* error) {
+}  // namespace
+
+CanMessageEncoder::CanMessageEncoder(CanMessageMap map, OutOfRangePolicy out_of_range)
+    : map_(std::move(map)), out_of_range_(out_of_range) {
+  assert(map_.Validate().empty());
+}
+
+std::optional<std::uint64_t> CanMessageEncoder::RawFromSi(const CanSignal& signal,
+                                                          std::optional<double> value_si, std::string* error,
+                                                          std::vector<std::string>* saturated) const {
   if (!value_si) {
     *error = "the measurement has no " + std::string(SignalTargetName(signal.target));
     return std::nullopt;
   }
   const double physical = *value_si / SiPerUnit(signal.target, signal.unit).value_or(1.0);
-  std::optional<std::uint64_t> raw = PhysicalToRaw(signal, physical);
+  std::optional<std::uint64_t> raw;
+  if (out_of_range_ == OutOfRangePolicy::kSaturate) {
+    bool clipped = false;
+    raw = PhysicalToRawSaturating(signal, physical, &clipped);
+    if (clipped && saturated != nullptr) saturated->push_back(signal.name);
+  } else {
+    raw = PhysicalToRaw(signal, physical);
+  }
   if (!raw) *error = "value " + std::to_string(physical) + " " + signal.unit + " does not fit the signal";
   return raw;
-}
-
-}  // namespace
-
-CanMessageEncoder::CanMessageEncoder(CanMessageMap map) : map_(std::move(map)) {
-  assert(map_.Validate().empty());
 }
 
 const CanMessageSpec* CanMessageEncoder::FindMessage(const std::string& name, MessageKind kind,
@@ -69,26 +78,29 @@ const CanMessageSpec* CanMessageEncoder::FindMessage(const std::string& name, Me
 }
 
 std::optional<CanFrame> CanMessageEncoder::Encode(const std::string& message_name,
-                                                  const odometry::ImuMeasurement& imu,
-                                                  std::string* error) const {
+                                                  const odometry::ImuMeasurement& imu, std::string* error,
+                                                  std::vector<std::string>* saturated) const {
   const CanMessageSpec* spec = FindMessage(message_name, MessageKind::kImu, error);
   if (spec == nullptr) return std::nullopt;
   return Fill(
       *spec, imu.stamp,
-      [&](const CanSignal& signal) { return RawFromSi(signal, GetImuField(imu, signal.target), error); },
+      [&](const CanSignal& signal) {
+        return RawFromSi(signal, GetImuField(imu, signal.target), error, saturated);
+      },
       error);
 }
 
 std::optional<CanFrame> CanMessageEncoder::Encode(const std::string& message_name,
                                                   const odometry::WheelOdometryMeasurement& wheel,
-                                                  std::string* error) const {
+                                                  std::string* error,
+                                                  std::vector<std::string>* saturated) const {
   const CanMessageSpec* spec = FindMessage(message_name, MessageKind::kWheel, error);
   if (spec == nullptr) return std::nullopt;
   return Fill(
       *spec, wheel.stamp,
       [&](const CanSignal& signal) -> std::optional<std::uint64_t> {
         if (!IsTickTarget(signal.target)) {
-          return RawFromSi(signal, GetWheelField(wheel, signal.target), error);
+          return RawFromSi(signal, GetWheelField(wheel, signal.target), error, saturated);
         }
         const std::optional<std::uint64_t> ticks = GetWheelTicks(wheel, signal.target);
         if (!ticks) *error = "the measurement has no " + std::string(SignalTargetName(signal.target));

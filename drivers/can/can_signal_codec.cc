@@ -1,7 +1,9 @@
 #include "drivers/can/can_signal_codec.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 namespace wsdf::can {
 namespace {
@@ -78,17 +80,40 @@ double RawToPhysical(const CanSignal& signal, std::uint64_t raw) {
   return value * signal.factor + signal.offset;
 }
 
+namespace {
+
+/// The smallest and largest raw counts of a signal, as doubles (exact for n <= 53; conservative beyond).
+std::pair<double, double> CountRange(const CanSignal& signal) {
+  const int n = static_cast<int>(signal.length_bits);
+  if (signal.is_signed) return {-std::ldexp(1.0, n - 1), std::ldexp(1.0, n - 1) - 1.0};
+  return {0.0, std::ldexp(1.0, n) - 1.0};
+}
+
+std::uint64_t CountToRaw(const CanSignal& signal, double count) {
+  return static_cast<std::uint64_t>(static_cast<std::int64_t>(count)) & LowMask(signal.length_bits);
+}
+
+constexpr double kMaxExactCount = 9.2e18;  // Below 2^63: the count converts to int64 without overflow.
+
+}  // namespace
+
 std::optional<std::uint64_t> PhysicalToRaw(const CanSignal& signal, double physical) {
   if (!std::isfinite(physical)) return std::nullopt;
   const double count = std::nearbyint((physical - signal.offset) / signal.factor);
-  const unsigned n = signal.length_bits;
-  // Bounds of the representable counts as doubles (exact for n <= 53; conservative beyond).
-  const double max_count = signal.is_signed ? std::ldexp(1.0, static_cast<int>(n) - 1) - 1.0
-                                            : std::ldexp(1.0, static_cast<int>(n)) - 1.0;
-  const double min_count = signal.is_signed ? -std::ldexp(1.0, static_cast<int>(n) - 1) : 0.0;
-  if (!(count >= min_count && count <= max_count) || std::abs(count) >= 9.2e18) return std::nullopt;
-  const auto signed_count = static_cast<std::int64_t>(count);
-  return static_cast<std::uint64_t>(signed_count) & LowMask(n);
+  const auto [min_count, max_count] = CountRange(signal);
+  if (!(count >= min_count && count <= max_count) || std::abs(count) >= kMaxExactCount) return std::nullopt;
+  return CountToRaw(signal, count);
+}
+
+std::optional<std::uint64_t> PhysicalToRawSaturating(const CanSignal& signal, double physical,
+                                                     bool* saturated) {
+  if (!std::isfinite(physical)) return std::nullopt;
+  const double count = std::nearbyint((physical - signal.offset) / signal.factor);
+  auto [min_count, max_count] = CountRange(signal);
+  min_count = std::max(min_count, -kMaxExactCount);
+  max_count = std::min(max_count, kMaxExactCount);
+  if (count < min_count || count > max_count) *saturated = true;  // Also for ±inf after the division.
+  return CountToRaw(signal, std::clamp(count, min_count, max_count));
 }
 
 }  // namespace wsdf::can

@@ -31,4 +31,10 @@ double RawToPhysical(const CanSignal& signal, std::uint64_t raw);
 /// its count does not fit the signal's width and signedness.
 std::optional<std::uint64_t> PhysicalToRaw(const CanSignal& signal, double physical);
 
+/// As PhysicalToRaw, but a finite value beyond the signal's range gets the nearest representable count
+/// (what a sensor does at the end of its measuring range) and sets `*saturated` (which is left unchanged
+/// otherwise); nullopt only for a non-finite value.
+std::optional<std::uint64_t> PhysicalToRawSaturating(const CanSignal& signal, double physical,
+                                                     bool* saturated);
+
 }  // namespace wsdf::can

@@ -21,7 +21,7 @@ std::string CanSynthOptions::Validate() const {
 }
 
 CanRecordingSynthesiser::CanRecordingSynthesiser(const CanConfig& config, const CanSynthOptions& options)
-    : config_(config), options_(options), encoder_(config.map) {
+    : config_(config), options_(options), encoder_(config.map, can::OutOfRangePolicy::kSaturate) {
   assert(config_.Validate().empty());
   assert(options_.Validate().empty());
 }
@@ -77,6 +77,13 @@ odometry::WheelOdometryMeasurement CanRecordingSynthesiser::Wheel(const CarmenMo
   return wheel;
 }
 
+void CanRecordingSynthesiser::CountSaturation(const std::string& message, SensorTime t,
+                                              const std::vector<std::string>& signals) {
+  if (signals.empty()) return;
+  if (stats_.saturated_frames++ == 0) stats_.first_saturated_stamp = t;
+  for (const std::string& signal : signals) ++stats_.saturated_samples[message + "." + signal];
+}
+
 std::optional<std::string> CanRecordingSynthesiser::Synthesise(const CarmenMotionProfile& profile,
                                                                std::string* error) {
   if (profile.empty()) {
@@ -85,17 +92,20 @@ std::optional<std::string> CanRecordingSynthesiser::Synthesise(const CarmenMotio
   }
   // (stamp, message index, frame), sorted by time; the map order breaks ties.
   std::vector<std::tuple<SensorTime, std::size_t, can::CanFrame>> frames;
+  std::vector<std::string> saturated;
   for (std::size_t m = 0; m < config_.map.messages.size(); ++m) {
     const can::CanMessageSpec& spec = config_.map.messages[m];
     const SensorDuration period(std::llround(spec.timeout_s / options_.periods_per_timeout * 1e9));
     for (SensorTime t = profile.start(); t <= profile.end(); t += period) {
       const bool imu = spec.Kind() == can::MessageKind::kImu;
-      const auto frame = imu ? encoder_.Encode(spec.name, Imu(profile, t, period), error)
-                             : encoder_.Encode(spec.name, Wheel(profile, t, period), error);
+      saturated.clear();
+      const auto frame = imu ? encoder_.Encode(spec.name, Imu(profile, t, period), error, &saturated)
+                             : encoder_.Encode(spec.name, Wheel(profile, t, period), error, &saturated);
       if (!frame) {
         *error = spec.name + " at " + std::to_string(ToSeconds(t)) + " s: " + *error;
         return std::nullopt;
       }
+      CountSaturation(spec.name, t, saturated);
       ++(imu ? stats_.imu_frames : stats_.wheel_frames);
       frames.emplace_back(t, m, *frame);
     }

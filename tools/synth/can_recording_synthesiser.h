@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,12 @@ struct CanSynthOptions {
 struct CanSynthStats {
   std::uint64_t imu_frames = 0;
   std::uint64_t wheel_frames = 0;
+  /// Frames with at least one value clipped at the end of its signal's range.
+  std::uint64_t saturated_frames = 0;
+  /// Clipped samples per signal, keyed "message.signal".
+  std::map<std::string, std::uint64_t> saturated_samples;
+  /// Stamp of the first clipped frame (meaningful when saturated_frames > 0).
+  SensorTime first_saturated_stamp{};
 };
 
 /// Synthesises a candump log of the IMU and wheel messages of a CAN map from a motion profile, through
@@ -40,13 +47,16 @@ struct CanSynthStats {
 /// g), orientation (0, 0, odometry yaw); wheel left/right speeds v ∓ yaw rate·track/2 (track = the config's
 /// differential-drive track width), rear-axle speed v, Ackermann steering atan(yaw rate·wheelbase / v)
 /// (0 below 5 cm/s, clamped to 95 % of the configured maximum: turns on the spot are carried by the gyro),
-/// and tick counters from the distance each wheel travelled. Not thread-safe.
+/// and tick counters from the distance each wheel travelled. A value beyond its signal's range is sent as
+/// the end of the range and counted (CanSynthStats::saturated_*), as a real sensor clips: a CARMEN log's
+/// odometry can jump (mit-csail at 1134864967.7 s needs 407 deg/s, beyond the J1939 gyro's 262 deg/s).
+/// Not thread-safe.
 class CanRecordingSynthesiser {
  public:
   /// `config` and `options` must be valid (asserted).
   CanRecordingSynthesiser(const CanConfig& config, const CanSynthOptions& options);
 
-  /// The candump text; nullopt with `*error` when a value does not fit its signal or the profile is empty.
+  /// The candump text; nullopt with `*error` when the profile is empty or a value is not finite.
   std::optional<std::string> Synthesise(const CarmenMotionProfile& profile, std::string* error);
 
   const CanSynthStats& stats() const { return stats_; }
@@ -56,6 +66,7 @@ class CanRecordingSynthesiser {
   odometry::WheelOdometryMeasurement Wheel(const CarmenMotionProfile& profile, SensorTime t,
                                            SensorDuration period) const;
   std::uint64_t Ticks(double distance_m) const;
+  void CountSaturation(const std::string& message, SensorTime t, const std::vector<std::string>& signals);
 
   CanConfig config_;
   CanSynthOptions options_;

@@ -1,5 +1,6 @@
 // wsdf-synth-recording: an RS-16 capture and a CAN log synthesised from a CARMEN log (see
 // tools/synth/README.md).
+#include <iomanip>
 #include <iostream>
 
 #pragma GCC diagnostic push
@@ -40,6 +41,14 @@ int main(int argc, char** argv) {
   }
   std::cout << "scans " << report.scans_used << ", rotations " << report.lidar.rotations << ", MSOP "
             << report.lidar.msop_packets << ", DIFOP " << report.lidar.difop_packets << ", IMU frames "
-            << report.can.imu_frames << ", wheel frames " << report.can.wheel_frames << "\n";
+            << report.can.imu_frames << ", wheel frames " << report.can.wheel_frames
+            << ", saturated CAN frames " << report.can.saturated_frames << "\n";
+  if (report.can.saturated_frames > 0) {
+    std::cout << "saturated samples (clipped at the signal's range, first at " << std::fixed
+              << std::setprecision(6) << wsdf::ToSeconds(report.can.first_saturated_stamp) << " s):";
+    for (const auto& [signal, count] : report.can.saturated_samples)
+      std::cout << " " << signal << " " << count;
+    std::cout << "\n";
+  }
   return 0;
 }

@@ -1,6 +1,8 @@
 #include "drivers/can/can_message_encoder.h"
 
+#include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -55,6 +57,25 @@ TEST(CanMessageEncoderTest, TickCountersWrapModuloTheirWidth) {
   EXPECT_EQ(frame.data[1], 0x05);
   EXPECT_EQ(frame.data[2], 0xFF);
   EXPECT_EQ(frame.data[3], 0xFF);
+}
+
+TEST(CanMessageEncoderTest, OutOfRangeIsRejectedOrSaturatedByPolicy) {
+  ImuMeasurement imu;
+  imu.angular_velocity_rad_s = Eigen::Vector3d(0.0, -300.0 * kDeg, 407.0 * kDeg);
+  std::string error;
+  EXPECT_FALSE(CanMessageEncoder(testing::TestMap()).Encode("imu_angular_rate", imu, &error).has_value());
+  EXPECT_NE(error.find("rate_y"), std::string::npos) << error;
+  const CanMessageEncoder saturating(testing::TestMap(), OutOfRangePolicy::kSaturate);
+  std::vector<std::string> saturated;
+  const std::optional<CanFrame> frame = saturating.Encode("imu_angular_rate", imu, &error, &saturated);
+  ASSERT_TRUE(frame.has_value()) << error;
+  EXPECT_EQ(saturated, (std::vector<std::string>{"rate_y", "rate_z"}));
+  EXPECT_EQ(frame->data[2], 0x00);  // rate_y at the bottom of the range (raw 0 = -250 deg/s).
+  EXPECT_EQ(frame->data[3], 0x00);
+  EXPECT_EQ(frame->data[4], 0xFF);  // rate_z at the top (raw 0xFFFF = 261.99 deg/s).
+  EXPECT_EQ(frame->data[5], 0xFF);
+  imu.angular_velocity_rad_s = Eigen::Vector3d(0.0, 0.0, std::nan(""));
+  EXPECT_FALSE(saturating.Encode("imu_angular_rate", imu, &error, &saturated).has_value());
 }
 
 TEST(CanMessageEncoderTest, DecoderInvertsEncoder) {

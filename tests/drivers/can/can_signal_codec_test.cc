@@ -123,5 +123,27 @@ TEST(CanSignalCodecTest, PhysicalToRawRoundsAndRejectsOutOfRange) {
   EXPECT_FALSE(PhysicalToRaw(speed, 32768.0).has_value());
 }
 
+TEST(CanSignalCodecTest, PhysicalToRawSaturatingClampsToTheSignalRange) {
+  const CanSignal rate = Signal(0, 16, kIntel, false, 1.0 / 128.0, -250.0);
+  bool saturated = false;
+  EXPECT_EQ(*PhysicalToRawSaturating(rate, 0.004, &saturated), 0x7D01u);
+  EXPECT_FALSE(saturated);
+  EXPECT_EQ(*PhysicalToRawSaturating(rate, 407.18, &saturated), 0xFFFFu);  // 261.99 deg/s, the top.
+  EXPECT_TRUE(saturated);
+  saturated = false;
+  EXPECT_EQ(*PhysicalToRawSaturating(rate, -300.0, &saturated), 0x0000u);  // -250 deg/s, the bottom.
+  EXPECT_TRUE(saturated);
+  EXPECT_FALSE(PhysicalToRawSaturating(rate, std::nan(""), &saturated).has_value());
+  const CanSignal speed = Signal(7, 16, kMotorola, true);
+  saturated = false;
+  EXPECT_EQ(*PhysicalToRawSaturating(speed, 32767.0, &saturated), 0x7FFFu);
+  EXPECT_FALSE(saturated);
+  EXPECT_EQ(*PhysicalToRawSaturating(speed, 1e300, &saturated), 0x7FFFu);
+  EXPECT_TRUE(saturated);
+  EXPECT_EQ(*PhysicalToRawSaturating(speed, -1e300, &saturated), 0x8000u);
+  const CanSignal tiny_factor = Signal(0, 64, kIntel, true, 1e-300, 0.0);
+  EXPECT_EQ(*PhysicalToRawSaturating(tiny_factor, 1e10, &saturated), 9200000000000000000u);  // count = inf.
+}
+
 }  // namespace
 }  // namespace wsdf::can

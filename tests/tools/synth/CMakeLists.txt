@@ -13,3 +13,11 @@ target_compile_definitions(synth_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE
 add_test(NAME SynthCli.GoodRunAndBadInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_cli_test.sh $<TARGET_FILE:wsdf-synth-recording>
                  ${PROJECT_SOURCE_DIR})
+
+# The whole MIT CSAIL log synthesises (the gyro clips at the odometry jump); the recording it writes into
+# the build directory is the fixture of the hardware-in-loop tests (tests/tools/hil).
+set(WSDF_HIL_RECORDING_DIR ${PROJECT_BINARY_DIR}/hil-data CACHE INTERNAL "HIL recording directory")
+add_test(NAME SynthCli.WholeCsailLog
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_whole_log_test.sh $<TARGET_FILE:wsdf-synth-recording>
+                 ${PROJECT_SOURCE_DIR} ${WSDF_HIL_RECORDING_DIR})
+set_tests_properties(SynthCli.WholeCsailLog PROPERTIES FIXTURES_SETUP wsdf_csail_recording TIMEOUT 180)

@@ -1,5 +1,6 @@
 #include "tools/synth/can_recording_synthesiser.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "daemon/config/can_config_loader.h"
+#include "drivers/can/can_message_decoder.h"
 #include "drivers/can/candump_log_reader.h"
 
 namespace wsdf::synth {
@@ -53,13 +55,34 @@ TEST(CanRecordingSynthesiserTest, EmptyProfileIsAnError) {
   EXPECT_NE(error, "");
 }
 
-TEST(CanRecordingSynthesiserTest, YawRateBeyondTheSignalRangeIsAnError) {
+TEST(CanRecordingSynthesiserTest, YawRateBeyondTheSignalRangeSaturatesAndIsCounted) {
   CanRecordingSynthesiser synth(ExampleConfig(), CanSynthOptions{});
-  // 2π rad in 0.5 s = 720 deg/s: beyond the J1939 angular rate's ±250 deg/s.
+  // 3 rad in 0.5 s = 344 deg/s: beyond the J1939 angular rate's -250..262 deg/s.
   const CarmenMotionProfile profile({{At(0.0), Pose2D(0, 0, 0)}, {At(0.5), Pose2D(0, 0, 3.0)}});
   std::string error;
-  EXPECT_FALSE(synth.Synthesise(profile, &error));
-  EXPECT_NE(error.find("imu_angular_rate"), std::string::npos) << error;
+  const std::optional<std::string> text = synth.Synthesise(profile, &error);
+  ASSERT_TRUE(text) << error;
+  const CanSynthStats& stats = synth.stats();
+  // Every 100 Hz angular-rate frame after the first (whose mean period reaches before the profile) clips.
+  EXPECT_GE(stats.saturated_samples.at("imu_angular_rate.rate_z"), 49u);
+  EXPECT_EQ(stats.saturated_frames, stats.saturated_samples.at("imu_angular_rate.rate_z"));
+  EXPECT_EQ(stats.saturated_samples.size(), 1u);  // Wheel speeds ±0.9 m/s and steering stay in range.
+  EXPECT_LE(stats.first_saturated_stamp, At(0.01));
+  // The decoded rate is the end of the range, as the sensor would report it.
+  std::istringstream input(*text);
+  can::CandumpLogReader reader(input, "synth");
+  can::CanMessageDecoder decoder(ExampleConfig().map);
+  double max_rate_deg_s = 0.0;
+  while (const auto record = reader.Next()) {
+    const can::CanMeasurement decoded = decoder.Decode(record->frame);
+    if (const auto* imu = std::get_if<odometry::ImuMeasurement>(&decoded)) {
+      if (imu->angular_velocity_rad_s) {
+        max_rate_deg_s =
+            std::max(max_rate_deg_s, (*imu->angular_velocity_rad_s).z() * 180.0 / std::numbers::pi);
+      }
+    }
+  }
+  EXPECT_NEAR(max_rate_deg_s, 65535.0 / 128.0 - 250.0, 1e-6);
 }
 
 TEST(CanSynthOptionsTest, RejectsBadValues) {
