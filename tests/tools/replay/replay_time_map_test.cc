@@ -1,0 +1,50 @@
+#include "tools/replay/replay_time_map.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+namespace wsdf::replay {
+namespace {
+
+TEST(ReplayTimeMapTest, MapsHostTimeToLogTimeAtTheReplaySpeed) {
+  const ReplayTimeMap map{
+      .host_t0_ns = 1'800'000'000'000'000'000, .log_t0_ns = 1'134'864'641'000'000'000, .speed = 20.0};
+  const SensorTime host = SensorTime(SensorDuration(map.host_t0_ns + 500'000'000));  // 0.5 s later.
+  EXPECT_EQ(map.HostToLog(host).time_since_epoch().count(), map.log_t0_ns + 10'000'000'000);
+  EXPECT_EQ(map.LogToHost(map.HostToLog(host)), host);
+  EXPECT_NEAR(map.HostToLogSeconds(1'800'000'000.5), 1'134'864'641.0 + 10.0, 1e-6);
+}
+
+TEST(ReplayTimeMapTest, JsonRoundTripAndStrictParsing) {
+  const ReplayTimeMap map{.host_t0_ns = 17, .log_t0_ns = -3, .speed = 2.5};
+  std::string error;
+  const std::optional<ReplayTimeMap> back = ReplayTimeMap::FromJson(map.ToJson(), &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->host_t0_ns, 17);
+  EXPECT_EQ(back->log_t0_ns, -3);
+  EXPECT_EQ(back->speed, 2.5);
+  EXPECT_FALSE(ReplayTimeMap::FromJson("not json", &error));
+  EXPECT_FALSE(ReplayTimeMap::FromJson(R"({"host_t0_ns": 1, "log_t0_ns": 2})", &error));
+  EXPECT_NE(error.find("speed"), std::string::npos);
+  EXPECT_FALSE(ReplayTimeMap::FromJson(R"({"host_t0_ns": 1, "log_t0_ns": 2, "speed": 0})", &error));
+  EXPECT_FALSE(ReplayTimeMap::FromJson(R"({"host_t0_ns": 1, "log_t0_ns": 2, "speed": 1, "x": 1})", &error));
+  EXPECT_NE(error.find("x"), std::string::npos);
+  EXPECT_FALSE(ReplayTimeMap::FromJson(R"({"host_t0_ns": "1", "log_t0_ns": 2, "speed": 1})", &error));
+}
+
+TEST(ReplayTimeMapTest, WritesAndReadsAFile) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "wsdf_replay_time_map.json";
+  const ReplayTimeMap map{.host_t0_ns = 5, .log_t0_ns = 6, .speed = 1.0};
+  std::string error;
+  ASSERT_TRUE(map.Write(path, &error)) << error;
+  const std::optional<ReplayTimeMap> back = ReplayTimeMap::Read(path, &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->log_t0_ns, 6);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(ReplayTimeMap::Read(path, &error));
+  EXPECT_NE(error.find(path.string()), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wsdf::replay
