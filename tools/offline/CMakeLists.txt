@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(wsdf_offline_runner STATIC offline_runner.cc progress_bar.cc)
-target_link_libraries(wsdf_offline_runner PUBLIC wsdf_core wsdf_drivers)
+add_library(wsdf_offline_runner STATIC offline_runner.cc pcap_input.cc progress_bar.cc)
+target_link_libraries(wsdf_offline_runner PUBLIC wsdf_core wsdf_drivers wsdf_runtime_lib)
 wsdf_target_options(wsdf_offline_runner)
 
 add_executable(wsdf-offline offline_main.cc)

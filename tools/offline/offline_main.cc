@@ -18,6 +18,7 @@
 #include "daemon/front_end_config.h"
 #include "daemon/map_writer.h"
 #include "tools/offline/offline_runner.h"
+#include "tools/offline/pcap_input.h"
 #include "tools/offline/progress_bar.h"
 
 namespace {
@@ -78,8 +79,20 @@ int main(int argc, char** argv) {
                         odometry_mode = "auto";
   bool no_odometry = false, print_poses = false;
   std::size_t max_scans = std::numeric_limits<std::size_t>::max();
-  app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
-      ->required()
+  wsdf::PcapInputRequest pcap;
+  auto* log_option = app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
+                         ->check(CLI::ExistingFile);
+  auto* pcap_option = app.add_option("--pcap", pcap.pcap, "RoboSense capture instead of a CARMEN log")
+                          ->check(CLI::ExistingFile)
+                          ->excludes(log_option);
+  app.add_option("--candump", pcap.candump, "with --pcap: candump log of the IMU + wheel CAN frames")
+      ->check(CLI::ExistingFile)
+      ->needs(pcap_option);
+  app.add_option("--can-map", pcap.can_map, "with --candump: CAN configuration (config/can/*.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--lidar-model", pcap.lidar_model, "with --pcap: rs16 or helios16p (else the config's)");
+  app.add_option("--daemon-config", pcap.daemon_config,
+                 "with --pcap: wsdf-slamd.yaml whose lidar/projection/can/front_end sections apply")
       ->check(CLI::ExistingFile);
   app.add_option("--frontend", frontend, "front-end: wsdf-lm (the paper's) or hector-gn (baseline)")
       ->check(CLI::IsMember({"wsdf-lm", "hector-gn"}));
@@ -93,8 +106,22 @@ int main(int argc, char** argv) {
   app.add_option("--summary-json", summary_json, "also write the summary as JSON");
   app.add_flag("--print-poses", print_poses, "print every pose (stamp x y yaw_deg) as it is estimated");
   CLI11_PARSE(app, argc, argv);
+  if (log_path.empty() && !pcap.enabled()) {
+    std::fprintf(stderr, "wsdf-offline: give a CARMEN LOG or --pcap CAPTURE\n");
+    return 2;
+  }
 
   wsdf::FrontEndOptions options;
+  std::optional<wsdf::DaemonConfig> pcap_config;
+  if (pcap.enabled()) {
+    std::string error;
+    pcap_config = wsdf::ResolvePcapInputConfig(pcap, &error);
+    if (!pcap_config) {
+      std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
+      return 2;
+    }
+    options = pcap_config->front_end;  // The daemon's front-end, unless --config says otherwise.
+  }
   if (!config_path.empty()) {
     const auto errors = wsdf::LoadFrontEndOptionsFile(config_path, {}, &options);
     for (const std::string& error : errors) std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
@@ -111,7 +138,8 @@ int main(int argc, char** argv) {
   try {
     wsdf::carmen::CarmenReaderOptions reader_options;
     reader_options.odometry = *wsdf::carmen::ParseCarmenOdometryMode(odometry_mode);
-    log = wsdf::carmen::ReadCarmenLog(log_path, reader_options);
+    log = pcap.enabled() ? wsdf::ReadPcapInputOrThrow(pcap, *pcap_config)
+                         : wsdf::carmen::ReadCarmenLog(log_path, reader_options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wsdf-offline: %s\n", e.what());
     return 2;

@@ -4,3 +4,8 @@ wsdf_add_gtest(NAME offline_tests
 add_test(NAME OfflineCli.GoodRunAndBadInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offline_cli_test.sh $<TARGET_FILE:wsdf-offline>
                  ${PROJECT_SOURCE_DIR}/tests/data)
+
+wsdf_add_gtest(NAME offline_pcap_input_tests
+  SOURCES pcap_input_test.cc
+  LIBS wsdf_offline_runner wsdf_synth)
+target_compile_definitions(offline_pcap_input_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
