@@ -1,0 +1,21 @@
+# Hardware-in-loop tests: the real wsdf-slamd on loopback fed by wsdf-replay, a client on its pose socket
+# (tests/tools/hil/hil.py). The whole-CSAIL recording is made once by SynthCli.WholeCsailLog (fixture).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(WSDF_HIL_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/hil.py)
+set(WSDF_HIL_PROGRAMS wsdf-slamd wsdf-replay wsdf-retime-tum wsdf-offline wsdf-eval wsdf-synth-recording)
+
+function(wsdf_add_hil_test NAME SCENARIO TIMEOUT)
+  add_test(NAME Hil.${NAME}
+           COMMAND ${Python3_EXECUTABLE} ${WSDF_HIL_SCRIPT} ${SCENARIO} --build ${PROJECT_BINARY_DIR}
+                   --source ${PROJECT_SOURCE_DIR} --recording ${WSDF_HIL_RECORDING_DIR} ${ARGN})
+  set_tests_properties(Hil.${NAME} PROPERTIES TIMEOUT ${TIMEOUT} SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                       LABELS hil)
+endfunction()
+
+wsdf_add_hil_test(CsailRecording5x csail 420 --speed 5)
+set_tests_properties(Hil.CsailRecording5x PROPERTIES FIXTURES_REQUIRED wsdf_csail_recording)
+wsdf_add_hil_test(Excerpt1xGapsGarbageCpu excerpt_1x 120)
+wsdf_add_hil_test(CanSilentTenSeconds can_silent 120)
+wsdf_add_hil_test(Kill9DuringSave kill9_during_save 180)
+wsdf_add_hil_test(Helios16pCapture helios 60)
+wsdf_add_hil_test(ReplayToVcan vcan 30)

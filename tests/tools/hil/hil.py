@@ -1,0 +1,507 @@
+#!/usr/bin/env python3
+"""Hardware-in-loop tests of the real wsdf-slamd: a recording replayed on loopback by wsdf-replay, poses read
+by a client on the pose socket (newline-delimited JSON, docs/PROTOCOL.md), the daemon's files checked.
+
+Usage: hil.py SCENARIO --build BUILD_DIR --source SOURCE_DIR [--recording DIR]
+Each scenario starts its own daemon (free loopback ports, a temporary state directory and unix sockets) and
+prints what it measured. Exit 0 = pass, 1 = fail, 77 = skipped (a prerequisite is genuinely missing)."""
+import argparse
+import json
+import os
+import select
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+SKIP = 77
+
+
+class Fail(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Fail(message)
+
+
+def free_port(kind=socket.SOCK_DGRAM):
+    with socket.socket(socket.AF_INET, kind) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Daemon:
+    """One wsdf-slamd process with its own config, state directory and sockets."""
+
+    def __init__(self, args, work, name="slamd", lidar_model="rs16", can=True, extra=""):
+        self.args, self.work = args, work
+        self.state = os.path.join(work, "state")
+        self.pose_socket = os.path.join(work, "pose.sock")
+        self.can_socket = os.path.join(work, "can.sock")
+        self.msop, self.difop = free_port(), free_port()
+        self.config = os.path.join(work, name + ".yaml")
+        can_section = (
+            "can: {enabled: true, config_file: %s/config/can/example.yaml, interface: 'unix:%s'}\n"
+            % (args.source, self.can_socket)
+            if can
+            else "can: {enabled: false}\n"
+        )
+        with open(self.config, "w") as f:
+            f.write(
+                "state: {directory: %s}\n" % self.state
+                + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d}\n"
+                % (lidar_model, self.msop, self.difop)
+                + can_section
+                + "pose_server: {unix_socket_path: %s, tcp_enabled: false}\n" % self.pose_socket
+                # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
+                + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0}\n"
+                + extra
+            )
+        self.log = open(os.path.join(work, name + ".log"), "w")
+        self.process = None
+
+    def start(self):
+        self.process = subprocess.Popen(
+            [os.path.join(self.args.build, "daemon/main/wsdf-slamd"), "--config", self.config],
+            stdout=self.log, stderr=subprocess.STDOUT)
+        deadline = time.time() + 20
+        while time.time() < deadline:
+            check(self.process.poll() is None, "wsdf-slamd exited at start: see " + self.log.name)
+            if os.path.exists(self.pose_socket):
+                try:
+                    Client(self.pose_socket).close()
+                    return self
+                except OSError:
+                    pass
+            time.sleep(0.1)
+        raise Fail("wsdf-slamd did not open its pose socket")
+
+    def cpu_seconds(self):
+        with open("/proc/%d/stat" % self.process.pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+    def stop(self, sig=signal.SIGTERM, timeout=60):
+        self.process.send_signal(sig)
+        try:
+            return self.process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            raise Fail("wsdf-slamd did not stop within %d s after signal %d" % (timeout, sig))
+
+    def kill(self):
+        if self.process and self.process.poll() is None:
+            self.process.kill()
+            self.process.wait()
+
+
+class Client:
+    """A pose-socket client: JSON lines over the daemon's unix socket."""
+
+    def __init__(self, path):
+        self.sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.sock.connect(path)
+        self.buffer = b""
+        self.banner = self.read(5.0)
+
+    def close(self):
+        self.sock.close()
+
+    def send(self, obj):
+        line = obj if isinstance(obj, (bytes, str)) else json.dumps(obj)
+        self.sock.sendall((line if isinstance(line, bytes) else line.encode()) + b"\n")
+
+    def read(self, timeout):
+        end = time.time() + timeout
+        while b"\n" not in self.buffer:
+            left = end - time.time()
+            if left <= 0 or not select.select([self.sock], [], [], left)[0]:
+                return None
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                return None
+            self.buffer += chunk
+        line, self.buffer = self.buffer.split(b"\n", 1)
+        return json.loads(line)
+
+    def request(self, obj, want_class, timeout=10.0):
+        """Sends a request and returns the first reply of `want_class` (pose lines in between are skipped)."""
+        self.send(obj)
+        end = time.time() + timeout
+        while time.time() < end:
+            reply = self.read(end - time.time())
+            if reply is None:
+                break
+            if reply.get("class") in (want_class, "ERROR"):
+                return reply
+        raise Fail("no %s reply to %s" % (want_class, obj))
+
+
+class Subscriber(threading.Thread):
+    """Subscribes at the full pose rate and keeps (host receive time, message) of every pose."""
+
+    def __init__(self, path):
+        super().__init__(daemon=True)
+        self.client = Client(path)
+        self.client.send({"request": "subscribe", "rate_hz": 0})
+        self.poses, self.done = [], threading.Event()
+
+    def run(self):
+        while not self.done.is_set():
+            message = self.client.read(0.2)
+            if message and message.get("class") == "POSE":
+                self.poses.append((time.monotonic(), message))
+
+    def stop(self):
+        self.done.set()
+        self.join(5)
+        self.client.close()
+
+    def max_gap_s(self, skip_first=0):
+        times = [t for t, _ in self.poses[skip_first:]]
+        return max((b - a for a, b in zip(times, times[1:])), default=0.0)
+
+
+TOOLS = {"wsdf-replay": "tools/replay/wsdf-replay", "wsdf-retime-tum": "tools/replay/wsdf-retime-tum",
+         "wsdf-offline": "tools/offline/wsdf-offline", "wsdf-eval": "tools/eval/wsdf-eval",
+         "wsdf-synth-recording": "tools/synth/wsdf-synth-recording"}
+
+
+def tool(args, name):
+    return os.path.join(args.build, TOOLS[name])
+
+
+def run(command, timeout=600):
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+    if result.returncode != 0:
+        raise Fail("%s failed (%d): %s%s" % (" ".join(command), result.returncode, result.stdout, result.stderr))
+    return result.stdout
+
+
+def replay(args, daemon, pcap, candump=None, speed="1", time_map=None, extra=()):
+    command = [tool(args, "wsdf-replay"), "--pcap", pcap, "--msop-port", str(daemon.msop),
+               "--difop-port", str(daemon.difop), "--speed", speed] + list(extra)
+    if candump:
+        command += ["--candump", candump, "--can-target", "unix:" + daemon.can_socket]
+    if time_map:
+        command += ["--time-map", time_map]
+    out = run(command)
+    print(out.strip())
+    return out
+
+
+def relations(args, trajectory):
+    out = run([tool(args, "wsdf-eval"), "relations", "--relations",
+               os.path.join(args.source, "tests/data/carmen/mit-csail.relations"), "--trajectory", trajectory,
+               "--max-dt", "0.06", "--json", trajectory + ".json"])
+    with open(trajectory + ".json") as f:
+        return json.load(f)["estimate"], out
+
+
+def check_map_files(state, name):
+    """The saved map: PGM header and size, YAML keys, PNG signature, TUM lines."""
+    base = os.path.join(state, name)
+    with open(base + ".pgm", "rb") as f:
+        data = f.read()
+    tokens, position = [], 0
+    while len(tokens) < 4:  # magic, width, height, maxval; '#' comments between them
+        while data[position:position + 1].isspace():
+            position += 1
+        if data[position:position + 1] == b"#":
+            position = data.index(b"\n", position) + 1
+            continue
+        end = position
+        while not data[end:end + 1].isspace():
+            end += 1
+        tokens.append(data[position:end])
+        position = end
+    check(tokens[0] == b"P5", name + ".pgm is not a binary PGM")
+    width, height = int(tokens[1]), int(tokens[2])
+    check(width > 10 and height > 10 and len(data) - position - 1 == width * height, name + ".pgm is truncated")
+    with open(base + ".yaml") as f:
+        text = f.read()
+    for key in ("image:", "resolution:", "origin:"):
+        check(key in text, name + ".yaml lacks " + key)
+    with open(base + ".png", "rb") as f:
+        check(f.read(8) == b"\x89PNG\r\n\x1a\n", name + ".png is not a PNG")
+    with open(base + ".tum") as f:
+        poses = [line for line in f if line.strip() and not line.startswith("#")]
+    check(all(len(p.split()) == 8 for p in poses), name + ".tum has a malformed line")
+    return len(poses)
+
+
+def status(daemon):
+    client = Client(daemon.pose_socket)
+    try:
+        return client.request({"request": "status"}, "STATUS")
+    finally:
+        client.close()
+
+
+def drops(st, replay_out):
+    """Datagrams, frames and events lost anywhere between wsdf-replay and the front-end."""
+    sent_udp = int(replay_out.split("UDP ")[1].split(" read, ")[1].split(" sent")[0])
+    sent_can = int(replay_out.split("CAN ")[1].split(" read, ")[1].split(" sent")[0])
+    return {
+        "udp_lost": sent_udp - st["lidar"]["datagrams"],
+        "can_lost": sent_can - st["can"]["frames"],
+        "sensor_queue_dropped": st["queues"]["sensor"]["dropped"],
+        "back_end_dropped": st["queues"]["back_end"]["dropped"],
+        "packet_gaps": st["lidar"]["packet_gaps"],
+    }
+
+
+def wait_idle(daemon, seconds=1.0, timeout=60):
+    """Waits until the front-end has worked off its queue (the scan count stops growing)."""
+    previous, end = -1, time.time() + timeout
+    while time.time() < end:
+        scans = status(daemon)["front_end"]["scans"]
+        if scans == previous:
+            return scans
+        previous = scans
+        time.sleep(seconds)
+    return previous
+
+
+def synthesise(args, work, first_scan, max_scans, name):
+    pcap, candump = os.path.join(work, name + ".pcap"), os.path.join(work, name + ".log")
+    run([tool(args, "wsdf-synth-recording"), os.path.join(args.source, "tests/data/carmen/mit-csail.clf"),
+         "--pcap", pcap, "--candump", candump, "--can-map", os.path.join(args.source, "config/can/example.yaml"),
+         "--first-scan", str(first_scan), "--max-scans", str(max_scans)])
+    return pcap, candump
+
+
+# Pose gaps at 1x: the RS-16 turns at 10 Hz, one pose per rotation (0.1 s). A gap longer than this bound
+# means the pipeline stalled for more than about two rotations.
+GAP_BOUND_1X_S = 0.25
+
+
+def scenario_csail(args, work):
+    """The whole CSAIL recording at --speed: no drops, the map saved at SIGTERM, relations vs wsdf-offline."""
+    pcap = os.path.join(args.recording, "csail-rs16.pcap")
+    candump = os.path.join(args.recording, "csail-can.log")
+    check(os.path.exists(pcap) and os.path.exists(candump), "the recording fixture is missing: " + pcap)
+    daemon = Daemon(args, work).start()
+    try:
+        subscriber = Subscriber(daemon.pose_socket)
+        subscriber.start()
+        time_map = os.path.join(work, "time-map.json")
+        wall0, cpu0 = time.monotonic(), daemon.cpu_seconds()
+        out = replay(args, daemon, pcap, candump, args.speed, time_map)
+        scans = wait_idle(daemon)
+        wall, cpu = time.monotonic() - wall0, daemon.cpu_seconds() - cpu0
+        st = status(daemon)
+        subscriber.stop()
+        lost = drops(st, out)
+        print("daemon: %d scans, %d poses received by the client, CPU %.1f %% of one core over the replay,"
+              " max pose gap %.3f s, drops %s, latency p50 %.2f ms p99 %.2f ms, mode %s"
+              % (scans, len(subscriber.poses), 100 * cpu / wall, subscriber.max_gap_s(), lost,
+                 st["latency"]["p50_ms"], st["latency"]["p99_ms"], st["mode"]))
+        check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+    finally:
+        daemon.kill()
+    check(all(v == 0 for v in lost.values()), "drops at speed %s: %s" % (args.speed, lost))
+    poses = check_map_files(daemon.state, "last")
+    check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
+    check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
+    log_tum = os.path.join(work, "daemon-log-time.tum")
+    run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
+         "--out", log_tum])
+    offline_tum = os.path.join(work, "offline.tum")
+    run([tool(args, "wsdf-offline"), "--pcap", pcap, "--candump", candump, "--daemon-config", daemon.config,
+         "--trajectory", offline_tum, "--map", os.path.join(work, "offline")], timeout=900)
+    ours, _ = relations(args, log_tum)
+    theirs, _ = relations(args, offline_tum)
+    for who, r in (("daemon ", ours), ("offline", theirs)):
+        print("relations %s: all %d matched, %.4f m / %.3f deg; long %d matched, %.4f m / %.3f deg"
+              % (who, r["all"]["matched"], r["all"]["translation_m"]["mean"], r["all"]["rotation_deg"]["mean"],
+                 r["long"]["matched"], r["long"]["translation_m"]["mean"], r["long"]["rotation_deg"]["mean"]))
+    for group in ("all", "long"):
+        a, b = ours[group]["translation_m"]["mean"], theirs[group]["translation_m"]["mean"]
+        check(ours[group]["matched"] == theirs[group]["matched"], group + ": not the same relations matched")
+        check(abs(a - b) <= 0.10 * b + 1e-3, "%s relations: daemon %.4f m vs offline %.4f m (> 10 %%)" % (group, a, b))
+
+
+def scenario_excerpt_1x(args, work):
+    """1x: pose gaps within the bound, daemon CPU, garbage datagrams and garbage requests while running."""
+    pcap, candump = synthesise(args, work, 55, 100, "excerpt")
+    daemon = Daemon(args, work).start()
+    try:
+        subscriber = Subscriber(daemon.pose_socket)
+        subscriber.start()
+        garbage = threading.Timer(8.0, send_garbage, (daemon,))
+        garbage.start()
+        wall0, cpu0 = time.monotonic(), daemon.cpu_seconds()
+        out = replay(args, daemon, pcap, candump, "1")
+        wall, cpu = time.monotonic() - wall0, daemon.cpu_seconds() - cpu0
+        garbage.join()
+        scans = wait_idle(daemon, 0.5)
+        st = status(daemon)
+        check_garbage_requests(daemon)
+        subscriber.stop()
+        lost = drops(st, out)
+        gap = subscriber.max_gap_s(skip_first=1)
+        print("1x: %d scans, %d poses, max pose gap %.3f s (bound %.2f s), daemon CPU %.2f %% of one core "
+              "(user+sys %.2f s / wall %.2f s), rejected datagrams %d, drops %s"
+              % (scans, len(subscriber.poses), gap, GAP_BOUND_1X_S, 100 * cpu / wall, cpu, wall,
+                 st["lidar"]["rejected_datagrams"], lost))
+        check(daemon.process.poll() is None, "wsdf-slamd died")
+        check(st["lidar"]["rejected_datagrams"] >= 200, "garbage datagrams were not counted as rejected")
+        lost["udp_lost"] -= 200  # The garbage datagrams were received too.
+        check(all(v == 0 for v in lost.values()), "drops at 1x: %s" % lost)
+        check(gap <= GAP_BOUND_1X_S, "a pose gap of %.3f s at 1x (bound %.2f s)" % (gap, GAP_BOUND_1X_S))
+        check(len(subscriber.poses) >= scans - 1, "the client missed poses")
+        check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+    finally:
+        daemon.kill()
+
+
+def send_garbage(daemon):
+    """200 datagrams of random bytes and lengths to the MSOP and DIFOP ports."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        for i in range(200):
+            s.sendto(os.urandom(1 + (i * 37) % 1400), ("127.0.0.1", daemon.msop if i % 2 else daemon.difop))
+
+
+def check_garbage_requests(daemon):
+    client = Client(daemon.pose_socket)
+    try:
+        for bad in (b"not json", b'{"request": "fly"}', b'[1, 2]', b'{"request": "save_map", "name": "../x"}',
+                    b'{"request": "subscribe", "rate_hz": -1}'):
+            client.send(bad)
+            reply = client.read(5.0)
+            check(reply is not None and reply.get("class") == "ERROR", "no error reply to %r: %r" % (bad, reply))
+        pose = client.request({"request": "get_pose"}, "POSE")
+        check(pose.get("class") == "POSE", "the connection is not usable after bad requests: %r" % pose)
+    finally:
+        client.close()
+
+
+def scenario_can_silent(args, work):
+    """CAN silent for over 10 s: the daemon goes on LiDAR-only, says so, and keeps publishing."""
+    pcap_a, candump_a = synthesise(args, work, 55, 20, "a")
+    pcap_b, _ = synthesise(args, work, 75, 60, "b")
+    daemon = Daemon(args, work).start()
+    try:
+        replay(args, daemon, pcap_a, candump_a, "1")
+        before = status(daemon)
+        check(before["mode"] == "lidar_and_can", "not lidar_and_can with CAN: " + before["mode"])
+        subscriber = Subscriber(daemon.pose_socket)
+        subscriber.start()
+        replay(args, daemon, pcap_b, None, "1")  # 12 s of LiDAR, no CAN.
+        during = status(daemon)
+        subscriber.stop()
+        gap = subscriber.max_gap_s(skip_first=1)
+        print("CAN silent %.1f s: mode %s, LiDAR-only scans %d, poses %d, max gap %.3f s"
+              % (during["can"]["silent_s"], during["mode"], during["can"]["lidar_only_scans"],
+                 len(subscriber.poses), gap))
+        check(during["can"]["silent_s"] >= 10.0, "CAN was not silent for 10 s")
+        check(during["mode"] == "lidar_only_can_silent", "status does not say LiDAR-only: " + during["mode"])
+        check(during["can"]["lidar_only_scans"] > 50, "no LiDAR-only scans")
+        check(gap <= GAP_BOUND_1X_S, "a pose gap of %.3f s while CAN was silent" % gap)
+        check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+    finally:
+        daemon.kill()
+
+
+def scenario_kill9_during_save(args, work):
+    """kill -9 while save_map rewrites a map leaves the previous map intact (valid files)."""
+    pcap, candump = synthesise(args, work, 55, 60, "k")
+    for attempt, delay_s in enumerate((0.0, 0.002, 0.01, 0.05)):
+        daemon = Daemon(args, work, name="slamd%d" % attempt).start()
+        try:
+            replay(args, daemon, pcap, candump, "4")
+            wait_idle(daemon, 0.5)
+            client = Client(daemon.pose_socket)
+            if attempt == 0:
+                reply = client.request({"request": "save_map", "name": "keep"}, "SAVE_MAP", 30)
+                check(reply.get("class") == "SAVE_MAP", "save_map failed: %r" % reply)
+            before = check_map_files(daemon.state, "keep")
+            client.send({"request": "save_map", "name": "keep"})
+            time.sleep(delay_s)
+            daemon.process.kill()
+            daemon.process.wait()
+            client.close()
+            after = check_map_files(daemon.state, "keep")
+            expected = {n + e for n in ("keep", "last") for e in (".pgm", ".yaml", ".png", ".tum")}
+            leftovers = sorted(set(os.listdir(daemon.state)) - expected)  # A killed save's temporary files.
+            print("kill -9 %.3f s into a save: keep.tum %d poses before, %d after; other files %s"
+                  % (delay_s, before, after, leftovers))
+        finally:
+            daemon.kill()
+
+
+def scenario_helios(args, work):
+    """The real Helios-16P capture through the daemon (LiDAR only)."""
+    daemon = Daemon(args, work, lidar_model="helios16p", can=False).start()
+    try:
+        subscriber = Subscriber(daemon.pose_socket)
+        subscriber.start()
+        replay(args, daemon, os.path.join(args.source, "tests/data/robosense/helios16p.pcap"), None, "1")
+        scans = wait_idle(daemon, 0.5)
+        st = status(daemon)
+        subscriber.stop()
+        print("Helios-16P: %d MSOP packets, %d frames, %d scans, %d poses, rejected %d, mode %s"
+              % (st["lidar"]["msop_packets"], st["lidar"]["frames"], scans, len(subscriber.poses),
+                 st["lidar"]["rejected_datagrams"], st["mode"]))
+        check(st["lidar"]["msop_packets"] == 750, "not every MSOP packet decoded")
+        check(scans >= 4 and len(subscriber.poses) >= 4, "fewer than 4 poses from 5 rotations")
+        check(st["lidar"]["rejected_datagrams"] == 0, "datagrams rejected")
+        check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+        check_map_files(daemon.state, "last")
+    finally:
+        daemon.kill()
+
+
+def scenario_vcan(args, work):
+    """wsdf-replay writes to a vcan interface where the kernel has AF_CAN."""
+    try:
+        socket.socket(socket.AF_CAN, socket.SOCK_RAW, socket.CAN_RAW).close()
+    except (OSError, AttributeError) as e:
+        print("SKIP: this kernel has no AF_CAN (%s); the unix: CAN input carries the same frames" % e)
+        return SKIP
+    if subprocess.run(["ip", "link", "show", "vcan0"], capture_output=True).returncode != 0:
+        print("SKIP: AF_CAN exists but there is no vcan0 (modprobe vcan; ip link add vcan0 type vcan)")
+        return SKIP
+    out = run([tool(args, "wsdf-replay"), "--candump", os.path.join(args.source, "tests/data/can/example.log"),
+               "--can-target", "vcan0", "--speed", "max"])
+    check(" 0 send errors" in out.split("CAN ")[1], "vcan send errors: " + out)
+
+
+SCENARIOS = {"csail": scenario_csail, "excerpt_1x": scenario_excerpt_1x, "can_silent": scenario_can_silent,
+             "kill9_during_save": scenario_kill9_during_save, "helios": scenario_helios, "vcan": scenario_vcan}
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("scenario", choices=sorted(SCENARIOS))
+    parser.add_argument("--build", required=True)
+    parser.add_argument("--source", required=True)
+    parser.add_argument("--recording", default="")
+    parser.add_argument("--speed", default="10")
+    parser.add_argument("--keep", action="store_true", help="keep the work directory")
+    args = parser.parse_args()
+    args.build, args.source = os.path.abspath(args.build), os.path.abspath(args.source)
+    args.recording = os.path.abspath(args.recording) if args.recording else ""
+    work = tempfile.mkdtemp(prefix="wsdf-hil-" + args.scenario + "-")
+    try:
+        code = SCENARIOS[args.scenario](args, work) or 0
+        if code == 0:
+            print("PASS")
+        return code
+    except Fail as e:
+        print("FAIL: %s (work directory %s)" % (e, work))
+        args.keep = True
+        return 1
+    finally:
+        if not args.keep:
+            subprocess.run(["rm", "-rf", work])
+
+
+if __name__ == "__main__":
+    sys.exit(main())
