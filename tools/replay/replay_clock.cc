@@ -36,8 +36,19 @@ std::chrono::nanoseconds ReplayClock::Wait(SensorTime log) {
                         : std::chrono::nanoseconds(0);
 }
 
+void ReplayClock::AddSample(SensorTime log) {
+  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                  std::chrono::system_clock::now().time_since_epoch())
+                                  .count();
+  const std::int64_t log_ns = log.time_since_epoch().count();
+  // Keep both columns non-decreasing (a realtime clock step back, equal stamps).
+  if (!samples_.empty() && (now_ns < samples_.back().first || log_ns < samples_.back().second)) return;
+  samples_.emplace_back(now_ns, log_ns);
+}
+
 ReplayTimeMap ReplayClock::time_map() const {
-  return ReplayTimeMap{realtime_t0_ns_, log_t0_.time_since_epoch().count(), speed_ > 0.0 ? speed_ : 1.0};
+  return ReplayTimeMap{realtime_t0_ns_, log_t0_.time_since_epoch().count(), speed_ > 0.0 ? speed_ : 1.0,
+                       samples_};
 }
 
 }  // namespace wsdf::replay

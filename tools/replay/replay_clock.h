@@ -3,6 +3,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "core/sensor_time.h"
 #include "tools/replay/replay_time_map.h"
@@ -26,7 +28,11 @@ class ReplayClock {
   /// (zero when on time, or at maximum speed).
   std::chrono::nanoseconds Wait(SensorTime log);
 
-  /// The mapping host CLOCK_REALTIME ↔ log time of this replay (speed 1 stands in at maximum speed).
+  /// Records that the record stamped `log` was sent now (host CLOCK_REALTIME), for time_map().
+  void AddSample(SensorTime log);
+
+  /// The mapping host CLOCK_REALTIME ↔ log time of this replay (speed 1 stands in at maximum speed), with
+  /// the samples recorded.
   ReplayTimeMap time_map() const;
 
  private:
@@ -36,6 +42,7 @@ class ReplayClock {
   SensorTime log_t0_{};
   std::chrono::steady_clock::time_point steady_t0_{};
   std::int64_t realtime_t0_ns_ = 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> samples_;
 };
 
 }  // namespace wsdf::replay

@@ -3,6 +3,11 @@
 #include <algorithm>
 
 namespace wsdf::replay {
+namespace {
+
+constexpr std::uint64_t kSampleEvery = 10;  // Datagrams per time-map sample (RS-16: every 13 ms of log).
+
+}  // namespace
 
 std::string ReplayOptions::Validate() const {
   if (pcap.empty() && candump.empty()) return "nothing to replay: give --pcap and/or --candump";
@@ -92,9 +97,9 @@ std::string ReplaySession::Run() {
         pcap_->Stop();
         return;
       }
-      ++stats_.udp_datagrams;
       std::string error;
       KeepSendError(udp_->Send(port, payload, &error), error);
+      if (stats_.udp_datagrams++ % kSampleEvery == 0) clock_.AddSample(stamp);
     });
   }
   SendCanUpTo(std::nullopt);

@@ -1,12 +1,12 @@
 # Hardware-in-loop tests: the real wsdf-slamd on loopback fed by wsdf-replay, a client on its pose socket
 # (tests/tools/hil/hil.py). The whole-CSAIL recording is made once by SynthCli.WholeCsailLog (fixture).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(WSDF_HIL_RECORDING_DIR ${PROJECT_BINARY_DIR}/hil-data)  # Written by SynthCli.WholeCsailLog.
 set(WSDF_HIL_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/hil.py)
-set(WSDF_HIL_PROGRAMS wsdf-slamd wsdf-replay wsdf-retime-tum wsdf-offline wsdf-eval wsdf-synth-recording)
 
 function(wsdf_add_hil_test NAME SCENARIO TIMEOUT)
   add_test(NAME Hil.${NAME}
-           COMMAND ${Python3_EXECUTABLE} ${WSDF_HIL_SCRIPT} ${SCENARIO} --build ${PROJECT_BINARY_DIR}
+           COMMAND ${Python3_EXECUTABLE} -u ${WSDF_HIL_SCRIPT} ${SCENARIO} --build ${PROJECT_BINARY_DIR}
                    --source ${PROJECT_SOURCE_DIR} --recording ${WSDF_HIL_RECORDING_DIR} ${ARGN})
   set_tests_properties(Hil.${NAME} PROPERTIES TIMEOUT ${TIMEOUT} SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
                        LABELS hil)

@@ -305,7 +305,9 @@ def scenario_csail(args, work):
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
-    check(all(v == 0 for v in lost.values()), "drops at speed %s: %s" % (args.speed, lost))
+    failures = []
+    if any(v != 0 for v in lost.values()):
+        failures.append("drops at speed %s: %s" % (args.speed, lost))
     poses = check_map_files(daemon.state, "last")
     check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
@@ -323,8 +325,11 @@ def scenario_csail(args, work):
                  r["long"]["matched"], r["long"]["translation_m"]["mean"], r["long"]["rotation_deg"]["mean"]))
     for group in ("all", "long"):
         a, b = ours[group]["translation_m"]["mean"], theirs[group]["translation_m"]["mean"]
-        check(ours[group]["matched"] == theirs[group]["matched"], group + ": not the same relations matched")
-        check(abs(a - b) <= 0.10 * b + 1e-3, "%s relations: daemon %.4f m vs offline %.4f m (> 10 %%)" % (group, a, b))
+        if ours[group]["matched"] != theirs[group]["matched"]:
+            failures.append(group + ": not the same relations matched")
+        if abs(a - b) > 0.10 * b + 1e-3:
+            failures.append("%s relations: daemon %.4f m vs offline %.4f m (> 10 %%)" % (group, a, b))
+    check(not failures, "; ".join(failures))
 
 
 def scenario_excerpt_1x(args, work):

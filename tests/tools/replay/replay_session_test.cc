@@ -172,6 +172,9 @@ TEST_F(ReplaySessionTest, MergesBothStreamsInTimeOrderWithAbsoluteDeadlines) {
   const ReplayTimeMap map = session->time_map();
   EXPECT_EQ(map.speed, 0.2);
   EXPECT_EQ(map.log_t0_ns, At(0).time_since_epoch().count());
+  ASSERT_EQ(map.samples.size(), 1u);  // Every 10th datagram: the first.
+  EXPECT_EQ(map.samples[0].second, At(0).time_since_epoch().count());
+  EXPECT_GE(map.samples[0].first, map.host_t0_ns);
 }
 
 TEST_F(ReplaySessionTest, AStopRequestEndsTheReplay) {

@@ -16,6 +16,27 @@ TEST(ReplayTimeMapTest, MapsHostTimeToLogTimeAtTheReplaySpeed) {
   EXPECT_NEAR(map.HostToLogSeconds(1'800'000'000.5), 1'134'864'641.0 + 10.0, 1e-6);
 }
 
+TEST(ReplayTimeMapTest, SamplesCarryTheMapAcrossALateStretch) {
+  // Speed 10: 1 s of host time is 10 s of log, but the replay stalled for 1 s after host 1 s and then sent
+  // 2 s of log at once (host 2.0 .. 2.01 s).
+  constexpr std::int64_t kS = 1'000'000'000;
+  ReplayTimeMap map{.host_t0_ns = 100 * kS, .log_t0_ns = 0, .speed = 10.0};
+  map.samples = {{100 * kS, 0}, {101 * kS, 10 * kS}, {102 * kS, 11 * kS}, {102 * kS + 10'000'000, 13 * kS}};
+  const auto log_s = [&](double host_s) { return map.HostToLogSeconds(host_s); };
+  EXPECT_NEAR(log_s(100.5), 5.0, 1e-6);                // Between samples on time.
+  EXPECT_NEAR(log_s(102.005), 12.0, 1e-6);             // Inside the burst.
+  EXPECT_NEAR(log_s(102.01 + 0.5), 13.0 + 5.0, 1e-6);  // After the samples: at the speed.
+  EXPECT_NEAR(log_s(99.9), -1.0, 1e-6);                // Before them: at the speed.
+  std::string error;
+  const std::optional<ReplayTimeMap> back = ReplayTimeMap::FromJson(map.ToJson(), &error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->samples, map.samples);
+  EXPECT_FALSE(ReplayTimeMap::FromJson(
+      R"({"host_t0_ns": 1, "log_t0_ns": 2, "speed": 1, "samples": [[5, 5], [4, 6]]})", &error));
+  EXPECT_FALSE(
+      ReplayTimeMap::FromJson(R"({"host_t0_ns": 1, "log_t0_ns": 2, "speed": 1, "samples": [[5]]})", &error));
+}
+
 TEST(ReplayTimeMapTest, JsonRoundTripAndStrictParsing) {
   const ReplayTimeMap map{.host_t0_ns = 17, .log_t0_ns = -3, .speed = 2.5};
   std::string error;

@@ -16,7 +16,7 @@ add_test(NAME SynthCli.GoodRunAndBadInput
 
 # The whole MIT CSAIL log synthesises (the gyro clips at the odometry jump); the recording it writes into
 # the build directory is the fixture of the hardware-in-loop tests (tests/tools/hil).
-set(WSDF_HIL_RECORDING_DIR ${PROJECT_BINARY_DIR}/hil-data CACHE INTERNAL "HIL recording directory")
+set(WSDF_HIL_RECORDING_DIR ${PROJECT_BINARY_DIR}/hil-data)  # Also named in tests/tools/hil.
 add_test(NAME SynthCli.WholeCsailLog
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/synth_whole_log_test.sh $<TARGET_FILE:wsdf-synth-recording>
                  ${PROJECT_SOURCE_DIR} ${WSDF_HIL_RECORDING_DIR})
