@@ -315,7 +315,12 @@ def scenario_csail(args, work):
     run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
          "--out", log_tum])
     offline_tum = os.path.join(work, "offline.tum")
-    run([tool(args, "wsdf-offline"), "--pcap", pcap, "--candump", candump, "--daemon-config", daemon.config,
+    # The same configuration, with the capture's own ports (6699/7788) instead of the daemon's test ports.
+    offline_config = os.path.join(work, "offline.yaml")
+    with open(daemon.config) as f, open(offline_config, "w") as g:
+        g.write(f.read().replace("msop_port: %d" % daemon.msop, "msop_port: 6699")
+                .replace("difop_port: %d" % daemon.difop, "difop_port: 7788"))
+    run([tool(args, "wsdf-offline"), "--pcap", pcap, "--candump", candump, "--daemon-config", offline_config,
          "--trajectory", offline_tum, "--map", os.path.join(work, "offline")], timeout=900)
     ours, _ = relations(args, log_tum)
     theirs, _ = relations(args, offline_tum)
