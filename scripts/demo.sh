@@ -7,20 +7,22 @@
 #   csail.tum             the daemon's trajectory in the recording's clock (scored with wsdf-eval relations)
 #   csail.host.tum        the same, stamped with the host clock as the daemon saved it; time-map.json
 #   client.tum            what the client received; status.json, wsdf-slamd.log, replay.txt
-# Usage: scripts/demo.sh [--speed N]      (default 4; environment WSDF_DEMO_MSOP_PORT / _DIFOP_PORT)
+# Usage: scripts/demo.sh [--speed N] [--no-build]  (default 4; environment WSDF_DEMO_MSOP_PORT / _DIFOP_PORT)
 #        scripts/demo.sh --offline        the benchmark path: wsdf-offline on the CARMEN log itself
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 speed=4
 offline=false
+build=true
 while (($#)); do
   case $1 in
     --speed) speed=$2; shift 2 ;;
     --offline) offline=true; shift ;;
-    *) echo "usage: $0 [--speed N | --offline]" >&2; exit 2 ;;
+    --no-build) build=false; shift ;;
+    *) echo "usage: $0 [--speed N] [--no-build] | --offline" >&2; exit 2 ;;
   esac
 done
-"$root/scripts/build.sh" "$root/build"
+if $build; then "$root/scripts/build.sh" "$root/build"; fi
 bin=$root/build
 out=$root/out/demo
 mkdir -p "$out"
@@ -67,7 +69,6 @@ wait "$client" 2>/dev/null || true
 
 for ext in pgm yaml png; do mv "$out/state/csail.$ext" "$out/csail.$ext"; done
 mv "$out/state/csail.tum" "$out/csail.host.tum"
-sed -i "s|image: csail.pgm|image: csail.pgm|" "$out/csail.yaml"
 "$bin/tools/replay/wsdf-retime-tum" "$out/csail.host.tum" --time-map "$out/time-map.json" --out "$out/csail.tum" \
   > /dev/null
 cat "$out/replay.txt"

@@ -14,7 +14,7 @@ endfunction()
 
 wsdf_add_hil_test(CsailRecording5x csail 420 --speed 5)
 set_tests_properties(Hil.CsailRecording5x PROPERTIES FIXTURES_REQUIRED wsdf_csail_recording)
-wsdf_add_hil_test(Excerpt1xGapsGarbageCpu excerpt_1x 120)
+wsdf_add_hil_test(Excerpt1xVsOfflineGapsGarbageCpu excerpt_1x 240)
 wsdf_add_hil_test(CanSilentTenSeconds can_silent 120)
 wsdf_add_hil_test(Kill9DuringSave kill9_during_save 180)
 wsdf_add_hil_test(Helios16pCapture helios 60)

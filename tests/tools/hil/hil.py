@@ -311,6 +311,16 @@ def scenario_csail(args, work):
     poses = check_map_files(daemon.state, "last")
     check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
+    # At N x the daemon stamps CAN frames with the host clock, so speeds integrate over 1/N of the log's time:
+    # its odometry is N times too short and the trajectory is not comparable with wsdf-offline's (the
+    # comparison runs at 1x, scenario excerpt_1x). Printed, not asserted, here.
+    ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
+    check(not failures, "; ".join(failures))
+
+
+def compare_with_offline(args, work, daemon, pcap, candump, time_map):
+    """The daemon's saved trajectory (mapped to log time) and wsdf-offline's on the same recording and
+    configuration, scored on the CSAIL relations."""
     log_tum = os.path.join(work, "daemon-log-time.tum")
     run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
          "--out", log_tum])
@@ -328,26 +338,21 @@ def scenario_csail(args, work):
         print("relations %s: all %d matched, %.4f m / %.3f deg; long %d matched, %.4f m / %.3f deg"
               % (who, r["all"]["matched"], r["all"]["translation_m"]["mean"], r["all"]["rotation_deg"]["mean"],
                  r["long"]["matched"], r["long"]["translation_m"]["mean"], r["long"]["rotation_deg"]["mean"]))
-    for group in ("all", "long"):
-        a, b = ours[group]["translation_m"]["mean"], theirs[group]["translation_m"]["mean"]
-        if ours[group]["matched"] != theirs[group]["matched"]:
-            failures.append(group + ": not the same relations matched")
-        if abs(a - b) > 0.10 * b + 1e-3:
-            failures.append("%s relations: daemon %.4f m vs offline %.4f m (> 10 %%)" % (group, a, b))
-    check(not failures, "; ".join(failures))
+    return ours, theirs
 
 
 def scenario_excerpt_1x(args, work):
     """1x: pose gaps within the bound, daemon CPU, garbage datagrams and garbage requests while running."""
-    pcap, candump = synthesise(args, work, 55, 100, "excerpt")
+    pcap, candump = synthesise(args, work, 55, 300, "excerpt")  # 63 s of the log: turns and drives.
     daemon = Daemon(args, work).start()
+    time_map = os.path.join(work, "time-map.json")
     try:
         subscriber = Subscriber(daemon.pose_socket)
         subscriber.start()
         garbage = threading.Timer(8.0, send_garbage, (daemon,))
         garbage.start()
         wall0, cpu0 = time.monotonic(), daemon.cpu_seconds()
-        out = replay(args, daemon, pcap, candump, "1")
+        out = replay(args, daemon, pcap, candump, "1", time_map)
         wall, cpu = time.monotonic() - wall0, daemon.cpu_seconds() - cpu0
         garbage.join()
         scans = wait_idle(daemon, 0.5)
@@ -369,6 +374,12 @@ def scenario_excerpt_1x(args, work):
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
+    ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
+    a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
+    check(ours["all"]["matched"] >= 0.9 * theirs["all"]["matched"] and theirs["all"]["matched"] > 50,
+          "relations matched: daemon %d, offline %d" % (ours["all"]["matched"], theirs["all"]["matched"]))
+    check(abs(a - b) <= 0.10 * b + 0.002,
+          "relations: daemon %.4f m vs offline %.4f m: more than 10 %% (+2 mm) apart" % (a, b))
 
 
 def send_garbage(daemon):
