@@ -43,6 +43,7 @@ rm -rf "$out/state"
 cat > "$run/wsdf-slamd.yaml" <<YAML
 state: {directory: $out/state, final_map_name: csail}
 lidar: {model: rs16, bind_address: 127.0.0.1, msop_port: ${WSDF_DEMO_MSOP_PORT:-26699}, difop_port: ${WSDF_DEMO_DIFOP_PORT:-27788}}
+projection: {mode: ring_selection, rings: [7, 8]}  # the synthesised recording's 2D rings (tools/synth)
 can: {enabled: true, config_file: $root/config/can/example.yaml, interface: 'unix:$run/can.sock'}
 pose_server: {unix_socket_path: $run/pose.sock, tcp_enabled: false}
 runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 10.0}

@@ -56,6 +56,10 @@ class Daemon:
                 "state: {directory: %s}\n" % self.state
                 + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d}\n"
                 % (lidar_model, self.msop, self.difop)
+                # The synthesiser carries the CARMEN ranges on rings 7 and 8 (the -1/+1 deg lasers); the
+                # default height band tracks far worse on it (excerpt: 0.28 m / 6.8 deg vs 0.039 m / 1.5 deg
+                # on the relations), so the HIL runs select those rings, as the runtime's own tests do.
+                + "projection: {mode: ring_selection, rings: [7, 8]}\n"
                 + can_section
                 + "pose_server: {unix_socket_path: %s, tcp_enabled: false}\n" % self.pose_socket
                 # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
@@ -195,6 +199,11 @@ def replay(args, daemon, pcap, candump=None, speed="1", time_map=None, extra=())
     return out
 
 
+def max_lateness_s(replay_out):
+    """How far wsdf-replay itself fell behind its deadlines (a descheduled sender on a loaded host)."""
+    return float(replay_out.split("max lateness ")[1].split(" ms")[0]) / 1000.0
+
+
 def relations(args, trajectory):
     out = run([tool(args, "wsdf-eval"), "relations", "--relations",
                os.path.join(args.source, "tests/data/carmen/mit-csail.relations"), "--trajectory", trajectory,
@@ -326,12 +335,12 @@ def compare_with_offline(args, work, daemon, pcap, candump, time_map):
          "--out", log_tum])
     offline_tum = os.path.join(work, "offline.tum")
     # The same configuration, with the capture's own ports (6699/7788) instead of the daemon's test ports.
-    offline_config = os.path.join(work, "offline.yaml")
+    offline_config = os.path.join(work, "offline-config.yaml")
     with open(daemon.config) as f, open(offline_config, "w") as g:
         g.write(f.read().replace("msop_port: %d" % daemon.msop, "msop_port: 6699")
                 .replace("difop_port: %d" % daemon.difop, "difop_port: 7788"))
     run([tool(args, "wsdf-offline"), "--pcap", pcap, "--candump", candump, "--daemon-config", offline_config,
-         "--trajectory", offline_tum, "--map", os.path.join(work, "offline")], timeout=900)
+         "--trajectory", offline_tum, "--map", os.path.join(work, "offline-map")], timeout=900)
     ours, _ = relations(args, log_tum)
     theirs, _ = relations(args, offline_tum)
     for who, r in (("daemon ", ours), ("offline", theirs)):
@@ -369,20 +378,23 @@ def scenario_excerpt_1x(args, work):
         check(st["lidar"]["rejected_datagrams"] >= 200, "garbage datagrams were not counted as rejected")
         lost["udp_lost"] += 200  # The garbage datagrams were received too (sent - received).
         check(all(v == 0 for v in lost.values()), "drops at 1x: %s" % lost)
-        check(gap <= GAP_BOUND_1X_S, "a pose gap of %.3f s at 1x (bound %.2f s)" % (gap, GAP_BOUND_1X_S))
+        # A sender that was descheduled delays the input by its lateness: that time is not the daemon's.
+        bound = GAP_BOUND_1X_S + max_lateness_s(out)
+        gap_ok = gap <= bound
         check(len(subscriber.poses) >= scans - 1, "the client missed poses")
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
     ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
+    check(gap_ok, "a pose gap of %.3f s at 1x (bound %.2f s + the replay's lateness = %.3f s)"
+          % (gap, GAP_BOUND_1X_S, bound))
     a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
     check(ours["all"]["matched"] >= 0.9 * theirs["all"]["matched"] and theirs["all"]["matched"] > 50,
           "relations matched: daemon %d, offline %d" % (ours["all"]["matched"], theirs["all"]["matched"]))
-    # Issue 8 asks for the daemon within 10 % of wsdf-offline. On this recording both lose track (offline
-    # itself is tens of degrees off on the long relations, against 0.5 deg on the CARMEN log directly), and
-    # two runs that diverge do not stay within 10 % of each other, so the comparison is printed, not
-    # asserted, until the synthesised-recording path tracks (see the hil branch report).
+    # Issue 8: the daemon within 10 % of wsdf-offline on the same recording (+2 mm for tiny means).
     print("daemon vs offline, all relations: %.4f m vs %.4f m (%+.0f %%)" % (a, b, 100 * (a - b) / b))
+    check(abs(a - b) <= 0.10 * b + 0.002,
+          "relations: daemon %.4f m vs offline %.4f m: more than 10 %% (+2 mm) apart" % (a, b))
 
 
 def send_garbage(daemon):
@@ -417,7 +429,7 @@ def scenario_can_silent(args, work):
         check(before["mode"] == "lidar_and_can", "not lidar_and_can with CAN: " + before["mode"])
         subscriber = Subscriber(daemon.pose_socket)
         subscriber.start()
-        replay(args, daemon, pcap_b, None, "1")  # 12 s of LiDAR, no CAN.
+        out = replay(args, daemon, pcap_b, None, "1")  # 12 s of LiDAR, no CAN.
         during = status(daemon)
         subscriber.stop()
         gap = subscriber.max_gap_s(skip_first=1)
@@ -427,7 +439,7 @@ def scenario_can_silent(args, work):
         check(during["can"]["silent_s"] >= 10.0, "CAN was not silent for 10 s")
         check(during["mode"] == "lidar_only_can_silent", "status does not say LiDAR-only: " + during["mode"])
         check(during["can"]["lidar_only_scans"] > 50, "no LiDAR-only scans")
-        check(gap <= GAP_BOUND_1X_S, "a pose gap of %.3f s while CAN was silent" % gap)
+        check(gap <= GAP_BOUND_1X_S + max_lateness_s(out), "a pose gap of %.3f s while CAN was silent" % gap)
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
