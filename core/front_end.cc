@@ -44,13 +44,37 @@ std::string FrontEndOptions::Validate() const {
         motion_filter.Validate()}) {
     if (!error.empty()) return error;
   }
+  if (const std::string error = submaps.Validate(); !error.empty()) return error;
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   return {};
 }
 
 FrontEnd::FrontEnd(const FrontEndOptions& options)
-    : options_(options), matcher_(MakeMatcher(options)), motion_filter_(options.motion_filter) {
+    : options_(options), motion_filter_(options.motion_filter) {
   assert(options.Validate().empty());
+  if (options.submaps.enabled()) {
+    active_submaps_.emplace(options.submaps, [options] { return MakeMatcher(options); });
+  } else {
+    matcher_ = MakeMatcher(options);
+  }
+}
+
+const ScanToMapMatcher* FrontEnd::matcher() const {
+  return active_submaps_.has_value() ? active_submaps_->matching_map() : matcher_.get();
+}
+
+std::size_t FrontEnd::MemoryBytes() const {
+  return active_submaps_.has_value() ? active_submaps_->MemoryBytes() : matcher_->MemoryBytes();
+}
+
+void FrontEnd::Insert(const FilteredScan& filtered, const Pose2D& T_map_base, FrontEndResult* result) {
+  const Pose2D T_map_sensor = T_map_base * options_.T_base_sensor;
+  if (active_submaps_.has_value()) {
+    result->submap_insertion =
+        active_submaps_->Insert(filtered.points_sensor, filtered.ranges_m, T_map_sensor);
+  } else {
+    matcher_->Insert(filtered.points_sensor, filtered.ranges_m, T_map_sensor);
+  }
 }
 
 std::optional<Pose2D> FrontEnd::ConstantVelocityPrediction(SensorTime stamp) const {
@@ -111,16 +135,17 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
   ++stats_.scans;
 
   bool insertable = true;
-  if (last_stamp_.has_value()) {
+  if (last_stamp_.has_value() && matcher() != nullptr) {
+    const ScanToMapMatcher& map = *matcher();
     const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
-    const int screen_level = predictions.size() > 1 && matcher_->levels() > 1 ? 1 : 0;
+    const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
     std::size_t best = 0;
     bool any_usable = false;
     for (std::size_t i = 0; i < predictions.size(); ++i) {
       const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
-      const ScanMatchResult match = matcher_->MatchLevels(filtered.points_sensor, predicted_T_map_sensor,
-                                                          matcher_->levels() - 1, screen_level);
+      const ScanMatchResult match =
+          map.MatchLevels(filtered.points_sensor, predicted_T_map_sensor, map.levels() - 1, screen_level);
       any_usable = any_usable || match.usable();
       if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
       if (!result.matched || match.final_cost < result.match.final_cost) {
@@ -131,8 +156,7 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     }
     if (result.matched && screen_level > 0) {
       const Pose2D predicted_T_map_sensor = predictions[best].T_map_base * options_.T_base_sensor;
-      ScanMatchResult refined =
-          matcher_->MatchLevels(filtered.points_sensor, result.match.T_map_sensor, 0, 0);
+      ScanMatchResult refined = map.MatchLevels(filtered.points_sensor, result.match.T_map_sensor, 0, 0);
       refined.iterations += result.match.iterations;
       result.matched = AcceptMatch(refined, predicted_T_map_sensor);
       result.match = refined;
@@ -148,7 +172,7 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
                                        : result.predicted_T_map_base;
   }
   if (insertable && motion_filter_.ShouldInsert(scan.stamp, result.T_map_base)) {
-    matcher_->Insert(filtered.points_sensor, filtered.ranges_m, result.T_map_base * options_.T_base_sensor);
+    Insert(filtered, result.T_map_base, &result);
     result.inserted = true;
     ++stats_.inserted;
   }

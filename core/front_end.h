@@ -15,6 +15,7 @@
 #include "core/scan_match_result.h"
 #include "core/scan_to_map_matcher.h"
 #include "core/sensor_time.h"
+#include "core/submaps/active_submaps.h"
 #include "core/wsdf_lm_matcher.h"
 
 namespace wsdf {
@@ -46,6 +47,9 @@ struct FrontEndOptions {
   double max_correction_rad = 0.6;
   /// The sensor's pose in the robot's base frame.
   Pose2D T_base_sensor;
+  /// Match against two overlapping active submaps instead of one ever-growing map (off by default: the
+  /// front-end-only mode; the SLAM back-end turns it on).
+  SubmapOptions submaps;
 
   std::string Validate() const;
 };
@@ -65,6 +69,8 @@ struct FrontEndResult {
   bool matched = false;   ///< The match was used (else the prediction was kept).
   bool inserted = false;  ///< The scan went into the map (never after a match rejected as implausible).
   ScanFilterStats filter;
+  /// With submaps: where the inserted scan went, and the submap it completed (empty otherwise).
+  SubmapInsertion submap_insertion;
 };
 
 /// Counters over the whole run.
@@ -89,7 +95,11 @@ class FrontEnd {
   std::optional<FrontEndResult> AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base);
 
   const FrontEndStats& stats() const { return stats_; }
-  const ScanToMapMatcher& matcher() const { return *matcher_; }
+  /// The map the next scan is matched against (the older active submap when submaps are on); nullptr
+  /// before the first scan with submaps on.
+  const ScanToMapMatcher* matcher() const;
+  /// Bytes of the map pyramid (both active submaps when submaps are on).
+  std::size_t MemoryBytes() const;
   const FrontEndOptions& options() const { return options_; }
 
  private:
@@ -103,7 +113,10 @@ class FrontEnd {
   bool AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const;
 
   FrontEndOptions options_;
-  std::unique_ptr<ScanToMapMatcher> matcher_;
+  void Insert(const FilteredScan& filtered, const Pose2D& T_map_base, FrontEndResult* result);
+
+  std::unique_ptr<ScanToMapMatcher> matcher_;    // front-end-only mode
+  std::optional<ActiveSubmaps> active_submaps_;  // submaps mode
   MotionFilter motion_filter_;
   FrontEndStats stats_;
   // State of the previous scans, for the prediction.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -19,6 +20,7 @@
 #include "daemon/map_writer.h"
 #include "tools/offline/offline_runner.h"
 #include "tools/offline/progress_bar.h"
+#include "tools/offline/slam_offline_runner.h"
 
 namespace {
 
@@ -28,28 +30,31 @@ double PeakRssMiB() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-nlohmann::json SummaryJson(const wsdf::OfflineRunReport& r, const std::string& frontend,
-                           double peak_rss_mib) {
+nlohmann::json SummaryJson(const wsdf::OfflineRunReport& r, const std::string& frontend, double peak_rss_mib,
+                           const nlohmann::json& slam) {
   const wsdf::ScanFilterStats& f = r.front_end.filter;
-  return {{"frontend", frontend},
-          {"scans", r.scans},
-          {"inserted", r.front_end.inserted},
-          {"matches_rejected", r.front_end.matches_rejected},
-          {"out_of_order", r.front_end.out_of_order},
-          {"data_duration_s", r.data_duration_s},
-          {"front_end_wall_s", r.front_end_wall_s},
-          {"real_time_factor", r.real_time_factor()},
-          {"latency_ms", {{"p50", r.latency_p50_ms}, {"p99", r.latency_p99_ms}, {"max", r.latency_max_ms}}},
-          {"peak_rss_mib", peak_rss_mib},
-          {"map_bytes", r.map_bytes},
-          {"beams",
-           {{"total", f.beams},
-            {"kept", f.kept},
-            {"non_finite", f.non_finite},
-            {"negative", f.negative},
-            {"too_short", f.too_short},
-            {"no_return", f.no_return},
-            {"too_long", f.too_long}}}};
+  nlohmann::json summary = {
+      {"frontend", frontend},
+      {"scans", r.scans},
+      {"inserted", r.front_end.inserted},
+      {"matches_rejected", r.front_end.matches_rejected},
+      {"out_of_order", r.front_end.out_of_order},
+      {"data_duration_s", r.data_duration_s},
+      {"front_end_wall_s", r.front_end_wall_s},
+      {"real_time_factor", r.real_time_factor()},
+      {"latency_ms", {{"p50", r.latency_p50_ms}, {"p99", r.latency_p99_ms}, {"max", r.latency_max_ms}}},
+      {"peak_rss_mib", peak_rss_mib},
+      {"map_bytes", r.map_bytes},
+      {"beams",
+       {{"total", f.beams},
+        {"kept", f.kept},
+        {"non_finite", f.non_finite},
+        {"negative", f.negative},
+        {"too_short", f.too_short},
+        {"no_return", f.no_return},
+        {"too_long", f.too_long}}}};
+  if (!slam.is_null()) summary["slam"] = slam;
+  return summary;
 }
 
 void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, double peak_rss_mib) {
@@ -70,19 +75,35 @@ void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, 
               static_cast<double>(r.map_bytes) / (1024.0 * 1024.0), peak_rss_mib);
 }
 
+void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::OfflineRunReport& r) {
+  const wsdf::SlamRunReport& s = runner.slam_report();
+  const wsdf::SlamBackEndStats& b = s.back_end;
+  std::printf("slam              %zu nodes, %zu submaps, %zu optimisations (%d iterations)\n", b.nodes,
+              b.submaps, b.optimizations, b.optimizer_iterations);
+  std::printf("loop closures     tried %zu, accepted %zu, rejected %zu (candidates over budget %zu)\n",
+              b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected,
+              b.candidates_skipped);
+  std::printf(
+      "back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s); total real-time factor "
+      "%.1fx\n",
+      s.back_end_wall_s, s.optimization_wall_s, s.constraint_search_wall_s,
+      s.total_real_time_factor(r.data_duration_s, r.front_end_wall_s));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"wsdf-offline: run the wsdf-slam front-end over a CARMEN log"};
   std::string log_path, frontend = "wsdf-lm", config_path, trajectory_path, map_prefix, summary_json,
                         odometry_mode = "auto";
-  bool no_odometry = false, print_poses = false;
+  bool no_odometry = false, print_poses = false, slam = false;
   std::size_t max_scans = std::numeric_limits<std::size_t>::max();
   app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--frontend", frontend, "front-end: wsdf-lm (the paper's) or hector-gn (baseline)")
       ->check(CLI::IsMember({"wsdf-lm", "hector-gn"}));
+  app.add_flag("--slam", slam, "run the whole SLAM system: submaps, loop closure, pose graph");
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
   app.add_option("--config", config_path, "YAML configuration (front_end section)")->check(CLI::ExistingFile);
   app.add_option("--trajectory", trajectory_path, "output trajectory, TUM format")->required();
@@ -121,36 +142,50 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  const auto on_scan =
+      [&, progress = std::make_shared<wsdf::ProgressBar>(stderr, std::min(log.scans.size(), max_scans))](
+          std::size_t done, std::size_t, const wsdf::FrontEndResult& result) {
+        progress->Update(done);
+        if (print_poses) {
+          std::printf("pose %.6f %.4f %.4f %.3f\n", wsdf::ToSeconds(result.stamp), result.T_map_base.x(),
+                      result.T_map_base.y(), result.T_map_base.yaw() * 180.0 / std::numbers::pi);
+        }
+      };
+  wsdf::SlamSystemOptions slam_options;
+  slam_options.front_end = options;
   wsdf::OfflineRunner runner(options, max_scans);
-  {
-    wsdf::ProgressBar progress(stderr, std::min(log.scans.size(), max_scans));
-    runner.Run(log, [&](std::size_t done, std::size_t, const wsdf::FrontEndResult& result) {
-      progress.Update(done);
-      if (print_poses) {
-        std::printf("pose %.6f %.4f %.4f %.3f\n", wsdf::ToSeconds(result.stamp), result.T_map_base.x(),
-                    result.T_map_base.y(), result.T_map_base.yaw() * 180.0 / std::numbers::pi);
-      }
-    });
-  }
+  wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans);
+  if (slam)
+    slam_runner.Run(log, on_scan);
+  else
+    runner.Run(log, on_scan);
+  const auto& trajectory = slam ? slam_runner.trajectory() : runner.trajectory();
+  const wsdf::OfflineRunReport& report = slam ? slam_runner.report() : runner.report();
 
   std::string error;
-  if (!wsdf::WriteTumTrajectory(trajectory_path, runner.trajectory(), &error)) {
+  if (!wsdf::WriteTumTrajectory(trajectory_path, trajectory, &error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
   }
   std::vector<wsdf::Pose2D> poses;
-  for (const wsdf::StampedPose2D& p : runner.trajectory()) poses.push_back(p.pose);
-  if (!wsdf::WriteMapFiles(runner.RenderMap(log), poses, map_prefix, &error)) {
+  for (const wsdf::StampedPose2D& p : trajectory) poses.push_back(p.pose);
+  if (!wsdf::WriteMapFiles(slam ? slam_runner.RenderMap(log) : runner.RenderMap(log), poses, map_prefix,
+                           &error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
   }
   const double peak_rss_mib = PeakRssMiB();
   const std::string kind(wsdf::ToString(options.kind));
-  PrintSummary(runner.report(), kind, peak_rss_mib);
+  PrintSummary(report, kind, peak_rss_mib);
+  if (slam) PrintSlamSummary(slam_runner, report);
   std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
   if (!summary_json.empty() &&
-      !wsdf::WriteFileAtomically(summary_json,
-                                 SummaryJson(runner.report(), kind, peak_rss_mib).dump(2) + "\n", &error)) {
+      !wsdf::WriteFileAtomically(
+          summary_json,
+          SummaryJson(report, kind, peak_rss_mib, slam ? slam_runner.SummaryJson() : nlohmann::json())
+                  .dump(2) +
+              "\n",
+          &error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
   }

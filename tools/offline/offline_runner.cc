@@ -47,7 +47,7 @@ void OfflineRunner::Run(const carmen::CarmenLog& log,
   report_.latency_p99_ms = Percentile(latencies_ms, 0.99);
   report_.latency_max_ms =
       latencies_ms.empty() ? 0.0 : *std::max_element(latencies_ms.begin(), latencies_ms.end());
-  report_.map_bytes = front_end.matcher().MemoryBytes();
+  report_.map_bytes = front_end.MemoryBytes();
   report_.front_end = front_end.stats();
 }
 

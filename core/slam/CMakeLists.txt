@@ -1,0 +1,4 @@
+target_sources(wsdf_core PRIVATE
+  slam_back_end.cc
+  slam_system.cc
+)

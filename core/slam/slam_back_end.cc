@@ -1,0 +1,193 @@
+#include "core/slam/slam_back_end.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <utility>
+
+#include "core/back_end/pose_graph_2d.h"
+#include "core/matching/probability_grid.h"
+
+namespace wsdf {
+
+std::string SlamBackEndOptions::Validate() const {
+  if (std::string error = loop_closure.Validate(); !error.empty()) return error;
+  if (!(loop_closure_huber_scale > 0.0)) return "loop_closure_huber_scale must be > 0";
+  if (max_optimizer_iterations < 1 || !(max_optimizer_time_s > 0.0)) return "optimizer budget must be > 0";
+  if (!(loop_closure_search_distance_m >= 0.0)) return "loop_closure_search_distance_m must be >= 0";
+  if (loop_closure_every_n_nodes < 1) return "loop_closure_every_n_nodes must be >= 1";
+  if (max_candidates_per_node < 0) return "max_candidates_per_node must be >= 0";
+  if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
+  if (optimize_every_n_nodes < 1) return "optimize_every_n_nodes must be >= 1";
+  for (const double sigma : {intra_submap_sigma_m, intra_submap_sigma_rad, loop_closure_sigma_m,
+                             loop_closure_sigma_rad, odometry_sigma_m, odometry_sigma_rad}) {
+    if (!(sigma > 0.0)) return "constraint sigmas must be > 0";
+  }
+  if (!(odometry_sigma_per_m >= 0.0) || !(odometry_sigma_rad_per_m >= 0.0))
+    return "odometry sigmas per metre must be >= 0";
+  return {};
+}
+
+namespace {
+
+PoseGraphOptions ToPoseGraphOptions(const SlamBackEndOptions& options) {
+  PoseGraphOptions graph;
+  graph.loop_closure_loss = PoseGraphOptions().loop_closure_loss;  // Huber
+  graph.loop_closure_loss_scale = options.loop_closure_huber_scale;
+  graph.max_num_iterations = options.max_optimizer_iterations;
+  graph.max_solver_time_in_seconds = options.max_optimizer_time_s;
+  graph.num_threads = 1;
+  return graph;
+}
+
+ScanNodeId ScanNode(int value) { return ScanNodeId{value}; }
+SubmapId SubmapNode(int value) { return SubmapId{value}; }
+
+}  // namespace
+
+SlamBackEnd::SlamBackEnd(const SlamBackEndOptions& options)
+    : options_(options), graph_(std::make_unique<PoseGraph2D>(ToPoseGraphOptions(options))) {
+  assert(options.Validate().empty());
+}
+
+SlamBackEnd::~SlamBackEnd() = default;
+
+void SlamBackEnd::AddNode(SlamNode node) { queue_.push_back(std::move(node)); }
+
+std::size_t SlamBackEnd::ProcessQueue() {
+  std::vector<SlamNode> queue;
+  queue.swap(queue_);
+  for (SlamNode& node : queue) {
+    AddToGraph(std::move(node));
+    const std::size_t index = nodes_.size() - 1;
+    if (index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0) SearchLoopClosures(index);
+    if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) Optimize();
+  }
+  return queue.size();
+}
+
+void SlamBackEnd::Finish() {
+  ProcessQueue();
+  if (nodes_since_optimization_ > 0 || stats_.optimizations == 0) Optimize();
+}
+
+Pose2D SlamBackEnd::NodePose(std::size_t i) const { return graph_->ScanPose(ScanNode(nodes_[i].id)); }
+
+Pose2D SlamBackEnd::T_global_grid(const Submap& submap) const {
+  return graph_->SubmapPose(SubmapNode(submap_nodes_[static_cast<std::size_t>(submap.id())])) *
+         submap.T_local_submap().inverse();
+}
+
+int SlamBackEnd::EnsureSubmapNode(const std::shared_ptr<const Submap>& submap) {
+  const auto id = static_cast<std::size_t>(submap->id());
+  if (id < submap_nodes_.size()) return submap_nodes_[id];
+  assert(id == submap_nodes_.size() && "submaps arrive in id order");
+  submaps_.push_back(submap);
+  submap_nodes_.push_back(graph_->AddSubmapNode(T_global_local_ * submap->T_local_submap()).value);
+  submap_last_node_.push_back(0);
+  ++stats_.submaps;
+  return submap_nodes_.back();
+}
+
+void SlamBackEnd::AddToGraph(SlamNode node) {
+  Node added;
+  added.id = graph_->AddScanNode(T_global_local_ * node.T_local_base).value;
+  added.T_local_base = node.T_local_base;
+  added.T_odom_base = node.T_odom_base;
+  added.T_base_sensor = node.T_base_sensor;
+  added.points_sensor = std::move(node.points_sensor);
+  const std::size_t index = nodes_.size();
+  for (const std::shared_ptr<const Submap>& submap : node.submaps) {
+    const SubmapId submap_id = SubmapNode(EnsureSubmapNode(submap));
+    submap_last_node_[static_cast<std::size_t>(submap->id())] = index;
+    graph_->AddSubmapConstraint(
+        ConstraintKind::kIntraSubmap, submap_id, ScanNode(added.id),
+        submap->T_local_submap().inverse() * node.T_local_base,
+        SqrtInformationFromSigmas(options_.intra_submap_sigma_m, options_.intra_submap_sigma_m,
+                                  options_.intra_submap_sigma_rad));
+  }
+  if (!nodes_.empty() && nodes_.back().T_odom_base.has_value() && added.T_odom_base.has_value()) {
+    const Pose2D delta = nodes_.back().T_odom_base->inverse() * *added.T_odom_base;
+    const double distance_m = delta.translation().norm();
+    const double sigma_m = options_.odometry_sigma_m + options_.odometry_sigma_per_m * distance_m;
+    const double sigma_rad = options_.odometry_sigma_rad + options_.odometry_sigma_rad_per_m * distance_m;
+    graph_->AddOdometryConstraint(ScanNode(nodes_.back().id), ScanNode(added.id), delta,
+                                  SqrtInformationFromSigmas(sigma_m, sigma_m, sigma_rad));
+  }
+  nodes_.push_back(std::move(added));
+  ++stats_.nodes;
+  if (node.finished) {
+    EnsureSubmapNode(node.finished);
+    const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(node.finished->grid());
+    finished_.push_back({node.finished,
+                         std::make_unique<BranchAndBoundScanMatcher>(grid, options_.loop_closure),
+                         submap_last_node_[static_cast<std::size_t>(node.finished->id())]});
+    ++stats_.finished_submaps;
+  }
+}
+
+void SlamBackEnd::SearchLoopClosures(std::size_t node_index) {
+  const Pose2D T_global_base = graph_->ScanPose(ScanNode(nodes_[node_index].id));
+  std::vector<std::pair<double, std::size_t>> candidates;  // (distance, index into finished_)
+  for (std::size_t i = 0; i < finished_.size(); ++i) {
+    if (finished_[i].last_node >= node_index) continue;  // the node is in that submap: not a loop
+    const Pose2D T_global_submap =
+        graph_->SubmapPose(SubmapNode(submap_nodes_[static_cast<std::size_t>(finished_[i].submap->id())]));
+    const double distance_m = (T_global_submap.translation() - T_global_base.translation()).norm();
+    if (distance_m <= options_.loop_closure_search_distance_m) candidates.emplace_back(distance_m, i);
+  }
+  std::sort(candidates.begin(), candidates.end());  // ties broken by index: deterministic
+  const auto budget = static_cast<std::size_t>(options_.max_candidates_per_node);
+  if (candidates.size() > budget) {
+    stats_.candidates_skipped += candidates.size() - budget;
+    candidates.resize(budget);
+  }
+  for (const auto& [distance_m, i] : candidates) {
+    ++stats_.loop_closures_tried;
+    if (TryLoopClosure(node_index, finished_[i]))
+      ++stats_.loop_closures_accepted;
+    else
+      ++stats_.loop_closures_rejected;
+  }
+}
+
+bool SlamBackEnd::TryLoopClosure(std::size_t node_index, const FinishedSubmap& candidate) {
+  const Node& node = nodes_[node_index];
+  const Submap& submap = *candidate.submap;
+  const Pose2D T_global_sensor = graph_->ScanPose(ScanNode(node.id)) * node.T_base_sensor;
+  const Pose2D initial_T_grid_sensor = T_global_grid(submap).inverse() * T_global_sensor;
+  const BranchAndBoundResult coarse = candidate.matcher->Match(initial_T_grid_sensor, node.points_sensor);
+  if (!coarse.found) return false;
+  const ScanMatchResult refined = submap.matcher().Match(node.points_sensor, coarse.T_map_sensor);
+  if (!refined.usable()) return false;
+  const Pose2D correction = coarse.T_map_sensor.inverse() * refined.T_map_sensor;
+  if (correction.translation().norm() > options_.max_refinement_correction_m) return false;
+  const Pose2D T_submap_base =
+      submap.T_local_submap().inverse() * refined.T_map_sensor * node.T_base_sensor.inverse();
+  graph_->AddSubmapConstraint(
+      ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap.id())]),
+      ScanNode(node.id), T_submap_base,
+      SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
+                                options_.loop_closure_sigma_rad));
+  return true;
+}
+
+void SlamBackEnd::AddLoopClosureForTesting(std::size_t node, int submap_id, const Pose2D& T_submap_base) {
+  graph_->AddSubmapConstraint(
+      ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap_id)]),
+      ScanNode(nodes_[node].id), T_submap_base,
+      SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
+                                options_.loop_closure_sigma_rad));
+}
+
+void SlamBackEnd::Optimize() {
+  nodes_since_optimization_ = 0;
+  if (nodes_.empty()) return;
+  const PoseGraphSummary summary = graph_->Optimize();
+  ++stats_.optimizations;
+  stats_.optimizer_iterations += summary.iterations;
+  stats_.optimizer_solve_time_s += summary.solve_time_s;
+  T_global_local_ = GlobalFromLocal(graph_->ScanPose(ScanNode(nodes_.back().id)), nodes_.back().T_local_base);
+}
+
+}  // namespace wsdf

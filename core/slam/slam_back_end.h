@@ -1,0 +1,147 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/matching/branch_and_bound_scan_matcher.h"
+#include "core/pose2d.h"
+#include "core/submaps/submap.h"
+
+namespace wsdf {
+
+class PoseGraph2D;  // core/back_end/pose_graph_2d.h, kept out of this header: its `enum class RobustLoss`
+                    // collides with core/robust_loss.h's `struct RobustLoss` in any file that includes both.
+
+struct SlamBackEndOptions {
+  /// Pose graph: Huber loss on loop closures with this scale (standard deviations), and the budget of each
+  /// optimisation (whichever comes first; offline runs stay deterministic while the iteration limit binds).
+  double loop_closure_huber_scale = 1.0;
+  int max_optimizer_iterations = 20;
+  double max_optimizer_time_s = 5.0;
+  /// Branch-and-bound window and minimum score for loop closure.
+  BranchAndBoundOptions loop_closure;
+  /// Candidates: finished submaps whose origin is within this distance of the scan's global estimate.
+  double loop_closure_search_distance_m = 15.0;
+  /// Budget per node: search loop closures for every n-th node only, against at most this many candidates
+  /// (the nearest first). What is skipped is counted (SlamBackEndStats::candidates_skipped).
+  int loop_closure_every_n_nodes = 3;
+  int max_candidates_per_node = 3;
+  /// A refined loop closure that moves farther than this from the branch-and-bound pose is rejected.
+  double max_refinement_correction_m = 0.3;
+  /// Optimise after every n new nodes (and at Finish()).
+  int optimize_every_n_nodes = 30;
+  /// Standard deviations of the constraints. Scan-to-submap from the front-end's own match:
+  double intra_submap_sigma_m = 0.02;
+  double intra_submap_sigma_rad = 0.004;
+  /// Loop closures (on top of the robust loss of the pose graph options):
+  double loop_closure_sigma_m = 0.05;
+  double loop_closure_sigma_rad = 0.01;
+  /// Odometry between consecutive nodes: a floor plus a part per metre travelled, so that a log whose
+  /// odometry drifts is not trusted blindly (heading biases of ~2°/m are tolerated).
+  double odometry_sigma_m = 0.05;
+  double odometry_sigma_per_m = 0.1;
+  double odometry_sigma_rad = 0.02;
+  double odometry_sigma_rad_per_m = 0.1;
+
+  std::string Validate() const;
+};
+
+/// What the front-end hands the back-end for one inserted scan: a node of the pose graph.
+struct SlamNode {
+  Pose2D T_local_base;                ///< The front-end's estimate in its local frame.
+  std::optional<Pose2D> T_odom_base;  ///< Odometry at the scan, if any.
+  Pose2D T_base_sensor;
+  std::vector<Eigen::Vector2d> points_sensor;  ///< The filtered scan, for loop-closure matching.
+  /// The submaps the scan went into (oldest first) and the one it finished, if any.
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  std::shared_ptr<const Submap> finished;
+};
+
+/// Counters over the whole run (times are measured by the caller and added with AddTimes()).
+struct SlamBackEndStats {
+  std::size_t nodes = 0;
+  std::size_t submaps = 0;
+  std::size_t finished_submaps = 0;
+  std::size_t loop_closures_tried = 0;     ///< Branch-and-bound searches run.
+  std::size_t loop_closures_accepted = 0;  ///< ... that reached the minimum score and refined well.
+  std::size_t loop_closures_rejected = 0;
+  std::size_t candidates_skipped = 0;  ///< Candidates beyond max_candidates_per_node.
+  std::size_t optimizations = 0;
+  int optimizer_iterations = 0;
+  double optimizer_solve_time_s = 0.0;  ///< Sum of Ceres' own solve times.
+};
+
+/// The Cartographer-style back-end: a pose graph of scan and submap nodes, constraints from the front-end's
+/// scan-to-submap matches, from odometry and from loop closures (branch-and-bound on a finished submap's
+/// probability grid, then refinement with the submap's own matcher: LM on its WSDF for wsdf-lm, GN on its
+/// occupancy grid for hector-gn), and sparse pose adjustment. Pure computation and deterministic: AddNode()
+/// only queues; ProcessQueue() does the slow work and may run on another thread than the front-end if the
+/// caller serialises access. Not thread-safe.
+class SlamBackEnd {
+ public:
+  explicit SlamBackEnd(const SlamBackEndOptions& options);
+  ~SlamBackEnd();
+  SlamBackEnd(const SlamBackEnd&) = delete;
+  SlamBackEnd& operator=(const SlamBackEnd&) = delete;
+
+  /// Queues a node (cheap).
+  void AddNode(SlamNode node);
+  /// Adds the queued nodes to the graph, searches their loop closures and optimises when due. Returns
+  /// the number of nodes processed.
+  std::size_t ProcessQueue();
+  /// Processes what is queued and optimises once more.
+  void Finish();
+
+  /// The correction for the front-end: local (front-end) frame to the optimised global frame.
+  const Pose2D& T_global_local() const { return T_global_local_; }
+  /// Optimised global pose of node i (in AddNode order) and its local pose.
+  Pose2D NodePose(std::size_t i) const;
+  const Pose2D& NodeLocalPose(std::size_t i) const { return nodes_[i].T_local_base; }
+  std::size_t num_nodes() const { return nodes_.size(); }
+  /// Global pose of a submap's grid frame (the local frame the submap's cells are stored in).
+  Pose2D T_global_grid(const Submap& submap) const;
+  const std::vector<std::shared_ptr<const Submap>>& submaps() const { return submaps_; }
+  const SlamBackEndStats& stats() const { return stats_; }
+
+  /// Lets tests inject a constraint (a false loop closure) as if a search had found it.
+  void AddLoopClosureForTesting(std::size_t node, int submap_id, const Pose2D& T_submap_base);
+
+ private:
+  struct Node {
+    int id;  // ScanNodeId::value
+    Pose2D T_local_base;
+    std::optional<Pose2D> T_odom_base;
+    Pose2D T_base_sensor;
+    std::vector<Eigen::Vector2d> points_sensor;
+  };
+  struct FinishedSubmap {
+    std::shared_ptr<const Submap> submap;
+    std::unique_ptr<BranchAndBoundScanMatcher> matcher;
+    std::size_t last_node;  // the last node inserted into it: closures to it are not loops
+  };
+
+  void AddToGraph(SlamNode node);
+  int EnsureSubmapNode(const std::shared_ptr<const Submap>& submap);
+  void SearchLoopClosures(std::size_t node_index);
+  bool TryLoopClosure(std::size_t node_index, const FinishedSubmap& candidate);
+  void Optimize();
+
+  SlamBackEndOptions options_;
+  std::unique_ptr<PoseGraph2D> graph_;
+  std::vector<SlamNode> queue_;
+  std::vector<Node> nodes_;
+  std::vector<std::shared_ptr<const Submap>> submaps_;  // by id
+  std::vector<int> submap_nodes_;                       // SubmapId::value by submap id
+  std::vector<std::size_t> submap_last_node_;           // by submap id
+  std::vector<FinishedSubmap> finished_;
+  Pose2D T_global_local_;
+  std::size_t nodes_since_optimization_ = 0;
+  SlamBackEndStats stats_;
+};
+
+}  // namespace wsdf

@@ -1,0 +1,48 @@
+#include "core/slam/slam_system.h"
+
+#include <cassert>
+#include <utility>
+
+#include "core/scan_filter.h"
+
+namespace wsdf {
+
+std::string SlamSystemOptions::Validate() const {
+  if (default_scans_per_submap < 2) return "default_scans_per_submap must be >= 2";
+  if (std::string error = front_end.Validate(); !error.empty()) return error;
+  return back_end.Validate();
+}
+
+FrontEndOptions SlamSystem::WithSubmaps(const SlamSystemOptions& options) {
+  FrontEndOptions front_end = options.front_end;
+  if (!front_end.submaps.enabled()) front_end.submaps.scans_per_submap = options.default_scans_per_submap;
+  return front_end;
+}
+
+SlamSystem::SlamSystem(const SlamSystemOptions& options)
+    : front_end_(WithSubmaps(options)), back_end_(options.back_end) {
+  assert(options.Validate().empty());
+}
+
+std::optional<SlamScanResult> SlamSystem::AddScan(const LaserScan& scan,
+                                                  const std::optional<Pose2D>& T_odom_base) {
+  std::optional<FrontEndResult> front_end = front_end_.AddScan(scan, T_odom_base);
+  if (!front_end.has_value()) return std::nullopt;
+  SlamScanResult result;
+  result.front_end = std::move(*front_end);
+  result.T_global_base = back_end_.T_global_local() * result.front_end.T_map_base;
+  if (result.front_end.inserted) {
+    SlamNode node;
+    node.T_local_base = result.front_end.T_map_base;
+    node.T_odom_base = T_odom_base;
+    node.T_base_sensor = front_end_.options().T_base_sensor;
+    node.points_sensor = FilterScan(scan, front_end_.options().scan_filter).points_sensor;
+    node.submaps = result.front_end.submap_insertion.submaps;
+    node.finished = result.front_end.submap_insertion.finished;
+    back_end_.AddNode(std::move(node));
+    result.node = nodes_++;
+  }
+  return result;
+}
+
+}  // namespace wsdf

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "core/front_end.h"
+#include "core/laser_scan.h"
+#include "core/pose2d.h"
+#include "core/slam/slam_back_end.h"
+
+namespace wsdf {
+
+struct SlamSystemOptions {
+  /// The front-end; its submaps are forced on (scans_per_submap below when the front-end's is 0).
+  FrontEndOptions front_end;
+  SlamBackEndOptions back_end;
+  int default_scans_per_submap = 60;
+
+  std::string Validate() const;
+};
+
+/// What SlamSystem::AddScan returns for one scan.
+struct SlamScanResult {
+  FrontEndResult front_end;  ///< Poses in the front-end's local frame.
+  Pose2D T_global_base;      ///< The same pose with the latest back-end correction applied.
+  /// Index of the pose-graph node this scan became (inserted scans only).
+  std::optional<std::size_t> node;
+};
+
+/// The whole SLAM system (the facade for the daemon and the tools): the front-end matches every scan against
+/// its active submap, each inserted scan becomes a node of the back-end, and the back-end's correction
+/// T_global_local maps front-end poses to the optimised global frame. AddScan() is fast (front-end only) and
+/// only queues back-end work; DoBackEndWork() does the slow part. Offline, call both on one thread for
+/// deterministic results; the daemon may call DoBackEndWork() from its worker thread under a mutex it owns.
+/// Pure computation. Not thread-safe.
+class SlamSystem {
+ public:
+  explicit SlamSystem(const SlamSystemOptions& options);
+
+  std::optional<SlamScanResult> AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base);
+  /// Runs the queued back-end work (constraint search, optimisation when due); returns the nodes processed.
+  std::size_t DoBackEndWork() { return back_end_.ProcessQueue(); }
+  /// Finishes the queue and optimises once more (end of an offline run).
+  void Finish() { back_end_.Finish(); }
+
+  const Pose2D& T_global_local() const { return back_end_.T_global_local(); }
+  const FrontEnd& front_end() const { return front_end_; }
+  const SlamBackEnd& back_end() const { return back_end_; }
+  SlamBackEnd& mutable_back_end() { return back_end_; }
+
+ private:
+  static FrontEndOptions WithSubmaps(const SlamSystemOptions& options);
+
+  FrontEnd front_end_;
+  SlamBackEnd back_end_;
+  std::size_t nodes_ = 0;
+};
+
+}  // namespace wsdf

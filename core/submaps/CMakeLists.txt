@@ -1,0 +1,4 @@
+target_sources(wsdf_core PRIVATE
+  active_submaps.cc
+  submap.cc
+)

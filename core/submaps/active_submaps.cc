@@ -1,0 +1,48 @@
+#include "core/submaps/active_submaps.h"
+
+#include <cassert>
+#include <utility>
+
+namespace wsdf {
+
+std::string SubmapOptions::Validate() const {
+  if (scans_per_submap < 0) return "submaps.scans_per_submap must be >= 0";
+  if (scans_per_submap == 1) return "submaps.scans_per_submap must be 0 (off) or >= 2";
+  return grid.Validate();
+}
+
+ActiveSubmaps::ActiveSubmaps(const SubmapOptions& options, MatcherFactory make_matcher)
+    : options_(options), make_matcher_(std::move(make_matcher)) {
+  assert(options.enabled() && options.Validate().empty());
+}
+
+const ScanToMapMatcher* ActiveSubmaps::matching_map() const {
+  return submaps_.empty() ? nullptr : &submaps_.front()->matcher();
+}
+
+SubmapInsertion ActiveSubmaps::Insert(std::span<const Eigen::Vector2d> points_sensor,
+                                      std::span<const double> ranges_m, const Pose2D& T_local_sensor) {
+  const auto half = static_cast<std::size_t>(options_.scans_per_submap / 2);
+  if (submaps_.empty() || (submaps_.size() == 1 && submaps_.back()->num_scans() >= half)) {
+    submaps_.push_back(std::make_shared<Submap>(next_id_++, T_local_sensor, make_matcher_(), options_.grid));
+  }
+  SubmapInsertion insertion;
+  for (const std::shared_ptr<Submap>& submap : submaps_) {
+    submap->Insert(points_sensor, ranges_m, T_local_sensor);
+    insertion.submaps.push_back(submap);
+  }
+  if (submaps_.front()->num_scans() >= static_cast<std::size_t>(options_.scans_per_submap)) {
+    submaps_.front()->Finish();
+    insertion.finished = submaps_.front();
+    submaps_.erase(submaps_.begin());
+  }
+  return insertion;
+}
+
+std::size_t ActiveSubmaps::MemoryBytes() const {
+  std::size_t bytes = 0;
+  for (const std::shared_ptr<Submap>& submap : submaps_) bytes += submap->MemoryBytes();
+  return bytes;
+}
+
+}  // namespace wsdf

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/occupancy_grid.h"
+#include "core/pose2d.h"
+#include "core/scan_to_map_matcher.h"
+#include "core/submaps/submap.h"
+
+namespace wsdf {
+
+struct SubmapOptions {
+  /// Inserted scans per submap. Two submaps are active and overlap by half: each scan goes into both, a new
+  /// submap starts when the newer one holds half of this, and the older one is finished when it holds all of
+  /// it. The front-end matches against the older (fuller) one. 0 disables submaps (one map that grows
+  /// forever: the front-end-only mode).
+  int scans_per_submap = 0;
+  /// The occupancy grid kept per submap for branch-and-bound loop closure.
+  OccupancyGridOptions grid;
+
+  bool enabled() const { return scans_per_submap > 0; }
+  std::string Validate() const;
+};
+
+/// What happened when a scan was inserted.
+struct SubmapInsertion {
+  /// The submaps the scan went into, oldest first (they may still be active: read them only on this thread).
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  /// The submap that this insertion completed, if any; frozen from now on.
+  std::shared_ptr<const Submap> finished;
+};
+
+/// The two overlapping active submaps of the front-end (as in Cartographer's 2D ActiveSubmaps). Not
+/// thread-safe: one thread inserts; finished submaps may be handed to any thread.
+class ActiveSubmaps {
+ public:
+  using MatcherFactory = std::function<std::unique_ptr<ScanToMapMatcher>()>;
+  ActiveSubmaps(const SubmapOptions& options, MatcherFactory make_matcher);
+
+  /// The map to match the next scan against; nullptr before the first insertion.
+  const ScanToMapMatcher* matching_map() const;
+
+  SubmapInsertion Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
+                         const Pose2D& T_local_sensor);
+
+  /// Bytes of the active submaps.
+  std::size_t MemoryBytes() const;
+  int num_submaps_created() const { return next_id_; }
+
+ private:
+  SubmapOptions options_;
+  MatcherFactory make_matcher_;
+  std::vector<std::shared_ptr<Submap>> submaps_;  // oldest first, at most two
+  int next_id_ = 0;
+};
+
+}  // namespace wsdf

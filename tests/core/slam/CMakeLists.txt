@@ -1,0 +1,4 @@
+wsdf_add_gtest(NAME slam_tests
+  SOURCES
+    slam_system_test.cc
+  LIBS wsdf_core)

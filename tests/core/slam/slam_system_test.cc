@@ -1,0 +1,105 @@
+#include "core/slam/slam_system.h"
+
+#include <functional>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/core/synthetic_world.h"
+
+namespace wsdf {
+namespace {
+
+struct LoopRun {
+  std::vector<Pose2D> node_poses;  // optimised, global
+  std::vector<Pose2D> node_truth;  // true poses relative to the first one
+  SlamBackEndStats stats;
+};
+
+// Two laps of a circle (radius 2.5 m) round the pillar of the synthetic room, with noisy ranges and odometry
+// that under-reports rotation by 10 %. `before_finish` may tamper with the back-end before the last
+// optimisation.
+LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>& before_finish = {}) {
+  const auto world = testing::SyntheticWorld::Room();
+  SlamSystemOptions options;
+  options.front_end.kind = kind;
+  options.default_scans_per_submap = 20;
+  options.back_end.optimize_every_n_nodes = 10;
+  options.back_end.loop_closure.window_x_m = 1.0;
+  options.back_end.loop_closure.window_y_m = 1.0;
+  options.back_end.loop_closure.window_yaw_rad = 0.2;
+  SlamSystem slam(options);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> range_noise(0.0f, 0.01f);
+  const Pose2D start(2.5, -1.5, 0.0);
+  Pose2D truth = start, odometry;
+  const Pose2D step(0.1, 0.0, 0.04);
+  LoopRun run;
+  for (int i = 0; i < 314; ++i) {
+    LaserScan scan = world.Scan(truth, 360);
+    for (float& r : scan.ranges_m) r += range_noise(rng);
+    scan.stamp = SensorTimeFromSeconds(10.0 + 0.1 * i);
+    const auto result = slam.AddScan(scan, odometry);
+    EXPECT_TRUE(result.has_value());
+    if (result->node.has_value()) run.node_truth.push_back(start.inverse() * truth);
+    slam.DoBackEndWork();
+    truth = truth * step;
+    odometry = odometry * Pose2D(step.x(), 0.0, 0.9 * step.yaw());
+  }
+  if (before_finish) before_finish(slam.mutable_back_end());
+  slam.Finish();
+  for (std::size_t n = 0; n < slam.back_end().num_nodes(); ++n)
+    run.node_poses.push_back(slam.back_end().NodePose(n));
+  run.stats = slam.back_end().stats();
+  return run;
+}
+
+double MaxDistance(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b) {
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    worst_m = std::max(worst_m, (a[i].translation() - b[i].translation()).norm());
+  return worst_m;
+}
+
+class SlamLoop : public ::testing::TestWithParam<FrontEndKind> {};
+
+TEST_P(SlamLoop, ClosesTheLoopAndStaysOnTheTruth) {
+  const LoopRun run = DriveTwoLaps(GetParam());
+  ASSERT_EQ(run.node_poses.size(), run.node_truth.size());
+  EXPECT_GT(run.stats.finished_submaps, 3u);
+  EXPECT_GT(run.stats.loop_closures_accepted, 0u);
+  EXPECT_GT(run.stats.optimizations, 5u);
+  EXPECT_LT(MaxDistance(run.node_poses, run.node_truth), 0.08);
+}
+
+TEST_P(SlamLoop, TwoRunsGiveIdenticalPoses) {
+  const LoopRun a = DriveTwoLaps(GetParam());
+  const LoopRun b = DriveTwoLaps(GetParam());
+  ASSERT_EQ(a.node_poses.size(), b.node_poses.size());
+  for (std::size_t i = 0; i < a.node_poses.size(); ++i) {
+    ASSERT_EQ(a.node_poses[i].x(), b.node_poses[i].x()) << i;
+    ASSERT_EQ(a.node_poses[i].y(), b.node_poses[i].y()) << i;
+    ASSERT_EQ(a.node_poses[i].yaw(), b.node_poses[i].yaw()) << i;
+  }
+  EXPECT_EQ(a.stats.loop_closures_accepted, b.stats.loop_closures_accepted);
+}
+
+TEST_P(SlamLoop, FalseLoopClosureDoesNotBendTheMap) {
+  const LoopRun honest = DriveTwoLaps(GetParam());
+  // Claim that the last node sits 2 m and 30° away from where it is, in the first submap.
+  const LoopRun fooled = DriveTwoLaps(GetParam(), [](SlamBackEnd& back_end) {
+    back_end.AddLoopClosureForTesting(back_end.num_nodes() - 1, 0, Pose2D(2.0, 0.0, 0.5));
+  });
+  ASSERT_EQ(honest.node_poses.size(), fooled.node_poses.size());
+  EXPECT_LT(MaxDistance(honest.node_poses, fooled.node_poses), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothFrontEnds, SlamLoop,
+                         ::testing::Values(FrontEndKind::kWsdfLm, FrontEndKind::kHectorGn),
+                         [](const ::testing::TestParamInfo<FrontEndKind>& param_info) {
+                           return param_info.param == FrontEndKind::kWsdfLm ? "WsdfLm" : "HectorGn";
+                         });
+
+}  // namespace
+}  // namespace wsdf

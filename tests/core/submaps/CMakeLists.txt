@@ -1,0 +1,4 @@
+wsdf_add_gtest(NAME submaps_tests
+  SOURCES
+    active_submaps_test.cc
+  LIBS wsdf_core)

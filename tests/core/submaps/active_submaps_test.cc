@@ -1,0 +1,108 @@
+#include "core/submaps/active_submaps.h"
+
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/front_end.h"
+#include "core/scan_filter.h"
+#include "core/wsdf_lm_matcher.h"
+#include "tests/core/synthetic_world.h"
+
+namespace wsdf {
+namespace {
+
+// Checksum of everything a finished submap holds that a write could change.
+struct SubmapFingerprint {
+  std::size_t scans;
+  std::size_t bytes;
+  double probability_sum;
+  bool operator==(const SubmapFingerprint&) const = default;
+};
+
+SubmapFingerprint Fingerprint(const Submap& submap) {
+  double sum = 0.0;
+  for (int y = -100; y <= 200; y += 3)
+    for (int x = -100; x <= 200; x += 3) sum += submap.grid().Probability(Eigen::Vector2i(x, y));
+  return {submap.num_scans(), submap.MemoryBytes(), sum};
+}
+
+class ActiveSubmapsTest : public ::testing::Test {
+ protected:
+  ActiveSubmapsTest() {
+    options_.scans_per_submap = 6;
+    submaps_ = std::make_unique<ActiveSubmaps>(
+        options_, [] { return std::make_unique<WsdfLmMatcher>(WsdfLmMatcherOptions{}); });
+  }
+  SubmapInsertion InsertAt(const Pose2D& T_local_sensor) {
+    const FilteredScan scan = FilterScan(world_.Scan(T_local_sensor), ScanFilterOptions{});
+    return submaps_->Insert(scan.points_sensor, scan.ranges_m, T_local_sensor);
+  }
+
+  testing::SyntheticWorld world_ = testing::SyntheticWorld::Room();
+  SubmapOptions options_;
+  std::unique_ptr<ActiveSubmaps> submaps_;
+};
+
+TEST_F(ActiveSubmapsTest, TwoOverlappingSubmapsEachTakeNScans) {
+  EXPECT_EQ(submaps_->matching_map(), nullptr);
+  std::vector<std::shared_ptr<const Submap>> finished;
+  std::vector<std::size_t> inserted_into;
+  for (int i = 0; i < 15; ++i) {
+    const SubmapInsertion insertion = InsertAt(Pose2D(-1.0 + 0.2 * i, 0.0, 0.05 * i));
+    inserted_into.push_back(insertion.submaps.size());
+    if (insertion.finished) finished.push_back(insertion.finished);
+  }
+  // Scans 0-2 go into submap 0 only; from scan 3 on every scan goes into two submaps.
+  EXPECT_EQ(inserted_into, (std::vector<std::size_t>{1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2}));
+  ASSERT_EQ(finished.size(), 4u);  // after scans 5, 8, 11 and 14 (ids 0-3); 4 is active
+  for (std::size_t i = 0; i < finished.size(); ++i) {
+    EXPECT_EQ(finished[i]->id(), static_cast<int>(i));
+    EXPECT_TRUE(finished[i]->finished());
+    EXPECT_EQ(finished[i]->num_scans(), 6u);
+  }
+  EXPECT_EQ(submaps_->num_submaps_created(), 5);
+  // Submap 1 started at scan 3: its origin is that scan's pose.
+  EXPECT_NEAR(finished[1]->T_local_submap().x(), -0.4, 1e-12);
+}
+
+TEST_F(ActiveSubmapsTest, FinishedSubmapIsNeverWrittenAgain) {
+  std::shared_ptr<const Submap> first;
+  int i = 0;
+  for (; !first; ++i) first = InsertAt(Pose2D(-1.0 + 0.2 * i, 0.1 * i, 0.0)).finished;
+  const SubmapFingerprint frozen = Fingerprint(*first);
+  // Scans from a new place that would change the first submap's cells if they reached it.
+  for (int k = 0; k < 20; ++k) InsertAt(Pose2D(4.0, -2.0 + 0.2 * k, 0.3 * k));
+  EXPECT_EQ(Fingerprint(*first), frozen);
+  EXPECT_NE(submaps_->matching_map(), &first->matcher());
+}
+
+TEST(FrontEndWithSubmaps, TracksAndReportsFinishedSubmaps) {
+  const auto world = testing::SyntheticWorld::Room();
+  FrontEndOptions options;
+  options.submaps.scans_per_submap = 8;
+  FrontEnd front_end(options);
+  Pose2D truth(-1.0, 0.0, 0.0), odometry;
+  const Pose2D step(0.1, 0.0, 0.04);
+  int finished = 0;
+  double worst_m = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    LaserScan scan = world.Scan(truth, 360);
+    scan.stamp = SensorTimeFromSeconds(100.0 + 0.2 * i);
+    const auto result = front_end.AddScan(scan, odometry);
+    ASSERT_TRUE(result.has_value());
+    EXPECT_EQ(result->inserted, !result->submap_insertion.submaps.empty());
+    if (result->submap_insertion.finished) ++finished;
+    worst_m = std::max(
+        worst_m,
+        (result->T_map_base.translation() - (Pose2D(-1, 0, 0).inverse() * truth).translation()).norm());
+    truth = truth * step;
+    odometry = odometry * Pose2D(0.95 * step.x(), 0.0, 0.85 * step.yaw());
+  }
+  EXPECT_LT(worst_m, 0.05);
+  EXPECT_GE(finished, 2);
+}
+
+}  // namespace
+}  // namespace wsdf

@@ -1,0 +1,90 @@
+// wsdf-carmen-drift: writes a variant of a CARMEN log whose odometry drifts (scale error, heading bias per
+// metre, noise) and which misses some scans, for robustness tests on logs we do not have. The output is a
+// plain FLASER log: first pose triple = the input's logged (reference) pose, second = the drifted odometry;
+// read it with `--odometry-source laser`.
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"  // GCC 12 flags CLI11's own string code.
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+
+#include "daemon/atomic_file_writer.h"
+#include "drivers/carmen/carmen_log_reader.h"
+#include "tools/carmen_drift/odometry_drift.h"
+
+namespace {
+
+void AppendFlaser(const wsdf::carmen::CarmenScan& scan, const wsdf::Pose2D& odometry, std::string* out) {
+  char buffer[160];
+  *out += "FLASER " + std::to_string(scan.scan.ranges_m.size());
+  for (const float r : scan.scan.ranges_m) {
+    std::snprintf(buffer, sizeof(buffer), " %.3f", static_cast<double>(r));
+    *out += buffer;
+  }
+  const wsdf::Pose2D& p = scan.logged_pose;
+  std::snprintf(buffer, sizeof(buffer), " %.6f %.6f %.6f %.6f %.6f %.6f %.6f drift %.6f\n", p.x(), p.y(),
+                p.yaw(), odometry.x(), odometry.y(), odometry.yaw(), scan.ipc_timestamp_s,
+                scan.ipc_timestamp_s);
+  *out += buffer;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wsdf-carmen-drift: a CARMEN log with drifting odometry and dropped scans"};
+  std::string input, output, odometry_mode = "auto";
+  wsdf::OdometryDriftOptions options;
+  app.add_option("LOG", input, "input CARMEN log (plain or gzip)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", output, "output CARMEN log (plain text)")->required();
+  app.add_option("--odometry-source", odometry_mode, "odometry of the input: auto, laser, odom")
+      ->check(CLI::IsMember({"auto", "laser", "odom"}));
+  app.add_option("--scale-error", options.scale_error, "translation scale error, e.g. 0.03 for +3 %");
+  app.add_option("--heading-bias", options.heading_bias_deg_per_m, "heading bias, degrees per metre driven");
+  app.add_option("--noise-m", options.noise_m_per_m, "translation noise sigma per metre driven");
+  app.add_option("--noise-deg", options.noise_deg_per_m, "yaw noise sigma per metre driven, degrees");
+  app.add_option("--drop", options.drop_probability, "probability of dropping each scan");
+  app.add_option("--seed", options.seed, "random seed");
+  CLI11_PARSE(app, argc, argv);
+  if (const std::string error = options.Validate(); !error.empty()) {
+    std::fprintf(stderr, "wsdf-carmen-drift: %s\n", error.c_str());
+    return 2;
+  }
+
+  wsdf::carmen::CarmenLog log;
+  try {
+    wsdf::carmen::CarmenReaderOptions reader_options;
+    reader_options.odometry = *wsdf::carmen::ParseCarmenOdometryMode(odometry_mode);
+    log = wsdf::carmen::ReadCarmenLog(input, reader_options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wsdf-carmen-drift: %s\n", e.what());
+    return 2;
+  }
+  std::vector<std::optional<wsdf::Pose2D>> odometry;
+  for (const auto& scan : log.scans) odometry.push_back(scan.odometry_pose);
+  std::vector<bool> keep;
+  const auto drifted = wsdf::DriftOdometry(odometry, options, &keep);
+
+  std::string text = "# wsdf-carmen-drift of " + input + "\n";
+  std::size_t written = 0, without_odometry = 0;
+  for (std::size_t i = 0; i < log.scans.size(); ++i) {
+    if (!keep[i]) continue;
+    if (!drifted[i].has_value()) {
+      ++without_odometry;  // a FLASER line needs an odometry triple: such scans are left out
+      continue;
+    }
+    AppendFlaser(log.scans[i], *drifted[i], &text);
+    ++written;
+  }
+  std::string error;
+  if (!wsdf::WriteFileAtomically(output, text, &error)) {
+    std::fprintf(stderr, "wsdf-carmen-drift: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %s: %zu of %zu scans (%zu dropped, %zu without odometry)\n", output.c_str(), written,
+              log.scans.size(), log.scans.size() - written - without_odometry, without_odometry);
+  return 0;
+}
