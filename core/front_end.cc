@@ -45,6 +45,7 @@ std::string FrontEndOptions::Validate() const {
     if (!error.empty()) return error;
   }
   if (const std::string error = submaps.Validate(); !error.empty()) return error;
+  if (!(alternative_cost_factor >= 1.0)) return "alternative_cost_factor must be >= 1";
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   return {};
 }
@@ -141,6 +142,7 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
     const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
     std::size_t best = 0;
+    double best_cost = 0.0;
     bool any_usable = false;
     for (std::size_t i = 0; i < predictions.size(); ++i) {
       const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
@@ -148,7 +150,10 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
           map.MatchLevels(filtered.points_sensor, predicted_T_map_sensor, map.levels() - 1, screen_level);
       any_usable = any_usable || match.usable();
       if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
-      if (!result.matched || match.final_cost < result.match.final_cost) {
+      const bool handicap = i > 0 && predictions[0].source == PredictionSource::kOdometry;
+      const double cost = handicap ? options_.alternative_cost_factor * match.final_cost : match.final_cost;
+      if (!result.matched || cost < best_cost) {
+        best_cost = cost;
         result.match = match;
         result.matched = true;
         best = i;

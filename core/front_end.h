@@ -40,6 +40,10 @@ struct FrontEndOptions {
   /// more than `alternative_min_difference_m/rad`, and keep the match with the lowest cost. This rescues
   /// scans whose odometry is stale or jumps (the CSAIL log has both), at the price of extra matches.
   bool try_alternative_predictions = true;
+  /// An alternative's cost is multiplied by this before it is compared with the odometry prediction's, so
+  /// that it wins only by a clear margin: along a featureless corridor every prediction matches equally well,
+  /// and choosing by cost alone would keep the no-motion guess while the robot drives on. 1 = cost alone.
+  double alternative_cost_factor = 1.0;
   double alternative_min_difference_m = 0.05;
   double alternative_min_difference_rad = 0.035;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.

@@ -17,6 +17,7 @@ std::string SlamBackEndOptions::Validate() const {
   if (!(loop_closure_search_distance_m >= 0.0)) return "loop_closure_search_distance_m must be >= 0";
   if (loop_closure_every_n_nodes < 1) return "loop_closure_every_n_nodes must be >= 1";
   if (max_candidates_per_node < 0) return "max_candidates_per_node must be >= 0";
+  if (min_loop_node_separation < 1) return "min_loop_node_separation must be >= 1";
   if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
   if (optimize_every_n_nodes < 1) return "optimize_every_n_nodes must be >= 1";
   for (const double sigma : {intra_submap_sigma_m, intra_submap_sigma_rad, loop_closure_sigma_m,
@@ -130,7 +131,8 @@ void SlamBackEnd::SearchLoopClosures(std::size_t node_index) {
   const Pose2D T_global_base = graph_->ScanPose(ScanNode(nodes_[node_index].id));
   std::vector<std::pair<double, std::size_t>> candidates;  // (distance, index into finished_)
   for (std::size_t i = 0; i < finished_.size(); ++i) {
-    if (finished_[i].last_node >= node_index) continue;  // the node is in that submap: not a loop
+    if (finished_[i].last_node + static_cast<std::size_t>(options_.min_loop_node_separation) > node_index)
+      continue;  // the node is in that submap, or close after it: not a loop
     const Pose2D T_global_submap =
         graph_->SubmapPose(SubmapNode(submap_nodes_[static_cast<std::size_t>(finished_[i].submap->id())]));
     const double distance_m = (T_global_submap.translation() - T_global_base.translation()).norm();

@@ -31,6 +31,9 @@ struct SlamBackEndOptions {
   /// (the nearest first). What is skipped is counted (SlamBackEndStats::candidates_skipped).
   int loop_closure_every_n_nodes = 3;
   int max_candidates_per_node = 3;
+  /// Submaps whose last scan is fewer than this many nodes before the scan are not loop-closure candidates:
+  /// they are already tied to it through the front-end's overlapping submaps, and would eat the budget.
+  int min_loop_node_separation = 120;
   /// A refined loop closure that moves farther than this from the branch-and-bound pose is rejected.
   double max_refinement_correction_m = 0.3;
   /// Optimise after every n new nodes (and at Finish()).

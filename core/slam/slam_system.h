@@ -15,7 +15,8 @@ struct SlamSystemOptions {
   /// The front-end; its submaps are forced on (scans_per_submap below when the front-end's is 0).
   FrontEndOptions front_end;
   SlamBackEndOptions back_end;
-  int default_scans_per_submap = 60;
+  /// Chosen on intel (ATE 9.9 m with 60, 7.4 m with 120); see docs/BENCHMARKS.md.
+  int default_scans_per_submap = 120;
 
   std::string Validate() const;
 };

@@ -26,6 +26,7 @@ LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>&
   options.front_end.kind = kind;
   options.default_scans_per_submap = 20;
   options.back_end.optimize_every_n_nodes = 10;
+  options.back_end.min_loop_node_separation = 20;
   options.back_end.loop_closure.window_x_m = 1.0;
   options.back_end.loop_closure.window_y_m = 1.0;
   options.back_end.loop_closure.window_yaw_rad = 0.2;
