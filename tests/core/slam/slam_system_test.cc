@@ -96,6 +96,17 @@ TEST_P(SlamLoop, FalseLoopClosureDoesNotBendTheMap) {
   EXPECT_LT(MaxDistance(honest.node_poses, fooled.node_poses), 0.05);
 }
 
+// The control for the test above: the injected constraint does reach the graph. Repeated often enough, the
+// robust loss no longer outweighs it and the map bends.
+TEST_P(SlamLoop, FalseLoopClosureRepeatedOftenBendsTheMap) {
+  const LoopRun honest = DriveTwoLaps(GetParam());
+  const LoopRun fooled = DriveTwoLaps(GetParam(), [](SlamBackEnd& back_end) {
+    for (int i = 0; i < 2000; ++i)
+      back_end.AddLoopClosureForTesting(back_end.num_nodes() - 1, 0, Pose2D(2.0, 0.0, 0.5));
+  });
+  EXPECT_GT(MaxDistance(honest.node_poses, fooled.node_poses), 0.2);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothFrontEnds, SlamLoop,
                          ::testing::Values(FrontEndKind::kWsdfLm, FrontEndKind::kHectorGn),
                          [](const ::testing::TestParamInfo<FrontEndKind>& param_info) {
