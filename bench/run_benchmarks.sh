@@ -51,3 +51,6 @@ for dataset in intel aces freiburg-079; do
 done
 
 python3 "$root/bench/benchmark_table.py" "$out"
+
+# The SLAM back-end (issue 7): --slam against its same-run baselines, and the drifting variants.
+"$root/bench/run_slam_benchmarks.sh" "$out/slam"
