@@ -1,2 +1,5 @@
 wsdf_add_fuzzer(NAME robosense_msop_fuzzer SOURCES robosense_msop_fuzzer.cc LIBS wsdf_drivers)
 wsdf_add_fuzzer(NAME robosense_difop_fuzzer SOURCES robosense_difop_fuzzer.cc LIBS wsdf_drivers)
+wsdf_add_fuzzer(NAME robosense_msop_sequence_fuzzer SOURCES robosense_msop_sequence_fuzzer.cc LIBS wsdf_drivers)
+wsdf_add_fuzzer(NAME pcap_file_fuzzer SOURCES pcap_file_fuzzer.cc LIBS wsdf_drivers)
+wsdf_add_fuzzer(NAME angle_file_fuzzer SOURCES angle_file_fuzzer.cc LIBS wsdf_drivers)

@@ -1,0 +1,53 @@
+# wsdf-slam configuration. Every key is optional; the values below are the defaults.
+# Units are in the key names; angles are degrees. Unknown keys are errors.
+front_end:
+  kind: wsdf-lm                # wsdf-lm (the paper's WSDF map + Levenberg–Marquardt) or hector-gn (baseline)
+  use_odometry: true           # odometry increment as the initial guess
+  constant_velocity: true      # without odometry: predict with the last velocity
+  try_alternative_predictions: true   # also match from constant-velocity and no-motion guesses, keep the best
+  alternative_min_difference_m: 0.05  # ... when they differ from the odometry guess by more than this
+  alternative_min_difference_deg: 2.0
+  max_correction_m: 1.0        # a match further than this from the prediction is rejected
+  max_correction_deg: 34.38
+  sensor_pose: {x_m: 0.0, y_m: 0.0, yaw_deg: 0.0}   # the 2D scan's frame in the robot's base frame
+  scan_filter:
+    min_range_m: 0.1
+    max_range_m: 40.0
+  motion_filter:               # a scan is inserted into the map after this much motion or time
+    min_distance_m: 0.2
+    min_angle_deg: 5.0
+    max_interval_s: 5.0
+  wsdf_lm:
+    levels: 3                  # pyramid: resolution_m · 2^l for l = 0 .. levels-1
+    map:
+      resolution_m: 0.05
+      update_radius_cells: 3   # K (paper §3.1.2)
+      min_points_per_fit: 3    # fewer points in a cell: fit the line to the 3×3 neighbourhood
+      deming_error_variance_ratio: 1.0
+      weight:                  # eq. (1) and the r% rule
+        min_distance_m: 5.0    # d_min (5 m: chosen on the CSAIL and corrected logs, see docs/BENCHMARKS.md)
+        max_distance_m: 40.0   # d_max
+        max_weight: 1.0        # W_max
+        skip_ratio: 0.1        # r% as a fraction of w_last_max
+        max_accumulated_weight: 20.0   # cap on W, in units of W_max
+    lm:
+      max_iterations: 10       # per level
+      initial_damping_factor: 1.0e-4   # τ: μ0 = τ·max(diag(JᵀJ))
+      gradient_tolerance: 1.0e-10
+      step_tolerance: 1.0e-4
+      max_damping: 1.0e10
+      min_points_in_map: 20
+      loss: {kind: none, scale: 0.1}   # none, huber or cauchy; scale in metres
+  hector_gn:
+    levels: 3
+    map:
+      resolution_m: 0.05
+      hit_probability: 0.9
+      miss_probability: 0.4
+      max_log_odds: 10.0
+    gn:
+      coarse_iterations: 3
+      fine_iterations: 5
+      max_rotation_step_deg: 11.46
+      step_tolerance: 1.0e-6
+      min_points_in_map: 20
