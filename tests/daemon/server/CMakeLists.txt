@@ -10,6 +10,7 @@ wsdf_target_options(wsdf_pose_server_testing)
 
 wsdf_add_gtest(NAME daemon_server_tests
   SOURCES
+    log_rate_limiter_test.cc
     pose_server_options_loader_test.cc
     pose_server_test.cc
   LIBS wsdf_pose_server_testing)

@@ -48,6 +48,13 @@ max_subscribe_rate_hz: 20.5
   EXPECT_DOUBLE_EQ(options.max_subscribe_rate_hz, 20.5);
 }
 
+TEST(PoseServerOptions, AnUnquotedOctalModeReadsTheSame) {
+  PoseServerOptions options;
+  EXPECT_THAT(LoadPoseServerOptions(YAML::Load("unix_socket_mode: 0640"), "pose_server", &options),
+              IsEmpty());
+  EXPECT_EQ(options.unix_socket_mode, 0640u);
+}
+
 TEST(PoseServerOptions, UnknownKeyIsAnErrorNamingItsPath) {
   PoseServerOptions options;
   EXPECT_THAT(LoadPoseServerOptions(YAML::Load("tcp_prot: 1"), "pose_server", &options),
