@@ -61,7 +61,7 @@ pose_server:                     # daemon/server (docs/PROTOCOL.md)
   max_subscribe_rate_hz: 100.0
 
 runtime:
-  sensor_queue_capacity: 256     # LiDAR + CAN events to the front-end; full: oldest dropped (counted)
+  sensor_queue_capacity: 2048    # LiDAR + CAN events to the front-end (~1.5 s at 1x); full: oldest dropped
   back_end_queue_capacity: 256   # scans to the back-end; full: oldest dropped (counted)
   front_end_priority: 50         # SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal
   lock_memory: true              # mlockall when permitted (LimitMEMLOCK=infinity)

@@ -30,8 +30,9 @@ struct CanInputConfig {
 
 /// Threads, queues and supervision.
 struct RuntimeConfig {
-  /// Sensor events (LiDAR frames, CAN frames) queued for the front-end; full: the oldest is dropped.
-  int sensor_queue_capacity = 256;
+  /// Sensor events (LiDAR frames, CAN frames) queued for the front-end; full: the oldest is dropped. CAN
+  /// frames dominate (~360/s for config/can/example.yaml): 2048 holds ~1.5 s of a 10 Hz RS-16 + CAN at 1x.
+  int sensor_queue_capacity = 2048;
   /// Scans queued for the back-end; full: the oldest is dropped.
   int back_end_queue_capacity = 256;
   /// SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal scheduling.

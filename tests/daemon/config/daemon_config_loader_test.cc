@@ -33,6 +33,26 @@ TEST(DaemonConfigLoaderTest, EveryShippedDaemonConfigParsesWithEveryShippedCanFi
   }
 }
 
+TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> shipped = LoadDaemonConfig(kConfigDir / "wsdf-slamd.yaml", &errors);
+  ASSERT_TRUE(shipped) << Joined(errors);
+  const DaemonConfig defaults;
+  EXPECT_EQ(shipped->runtime.sensor_queue_capacity, defaults.runtime.sensor_queue_capacity);
+  EXPECT_EQ(shipped->runtime.back_end_queue_capacity, defaults.runtime.back_end_queue_capacity);
+  EXPECT_EQ(shipped->runtime.front_end_priority, defaults.runtime.front_end_priority);
+  EXPECT_EQ(shipped->runtime.status_interval_s, defaults.runtime.status_interval_s);
+  EXPECT_EQ(shipped->runtime.lidar_silent_timeout_s, defaults.runtime.lidar_silent_timeout_s);
+  EXPECT_EQ(shipped->can.silent_timeout_s, defaults.can.silent_timeout_s);
+  EXPECT_EQ(shipped->udp.receive_buffer_bytes, defaults.udp.receive_buffer_bytes);
+  EXPECT_EQ(shipped->projection.projection.beams, defaults.projection.projection.beams);
+  EXPECT_EQ(shipped->projection.projection.z_min_m, defaults.projection.projection.z_min_m);
+  EXPECT_EQ(shipped->projection.max_extrapolation_s, defaults.projection.max_extrapolation_s);
+  EXPECT_EQ(shipped->pose_server.tcp_port, defaults.pose_server.tcp_port);
+  EXPECT_EQ(shipped->pose_server.max_clients, defaults.pose_server.max_clients);
+  EXPECT_EQ(shipped->state.final_map_name, defaults.state.final_map_name);
+}
+
 TEST(DaemonConfigLoaderTest, TheEffectiveConfigIsDescribed) {
   std::vector<std::string> errors;
   const std::optional<DaemonConfig> config =
