@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libpcap-dev nlohmann-json3-dev libcli11-dev
   libpng-dev zlib1g-dev libsystemd-dev
   clang libclang-rt-14-dev clang-format
-  can-utils iproute2 python3
+  can-utils iproute2 python3 socat
 )
 
 missing=()
