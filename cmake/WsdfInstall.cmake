@@ -21,9 +21,14 @@ set(WSDF_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/wsdf-slam CACHE STRING "Where
 # `--version` prints (call `app.set_version_flag("--version", wsdf::VersionLine("<target>"))` in main(), see
 # daemon/version/build_info.h), installs it to bin/, and registers it for the --version test and the package
 # file-list test.
+# `DESTINATION dir` overrides bin/ (the daemon goes to sbin/).
 function(wsdf_install_program target)
+  cmake_parse_arguments(ARG "" "DESTINATION" "" ${ARGN})
+  if(NOT ARG_DESTINATION)
+    set(ARG_DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
   target_link_libraries(${target} PRIVATE wsdf_build_info)
-  install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS ${target} RUNTIME DESTINATION ${ARG_DESTINATION})
   set_property(GLOBAL APPEND PROPERTY WSDF_PROGRAMS ${target})
 endfunction()
 

@@ -2,6 +2,5 @@
 find_package(CLI11 REQUIRED)
 add_executable(wsdf-slamd wsdf_slamd_main.cc)
 target_link_libraries(wsdf-slamd PRIVATE wsdf_runtime_lib CLI11::CLI11)
-target_compile_definitions(wsdf-slamd PRIVATE WSDF_VERSION="${PROJECT_VERSION}")
 wsdf_target_options(wsdf-slamd)
-install(TARGETS wsdf-slamd RUNTIME DESTINATION sbin)
+wsdf_install_program(wsdf-slamd DESTINATION ${CMAKE_INSTALL_SBINDIR})

@@ -12,20 +12,17 @@
 #include "daemon/runtime/pipeline.h"
 #include "daemon/runtime/supervisor.h"
 #include "daemon/server/pose_server.h"
+#include "daemon/version/build_info.h"
 
 int main(int argc, char** argv) {
   std::string config_path = "/etc/wsdf-slam/wsdf-slamd.yaml", state_dir;
-  bool version = false, check_config = false;
+  bool check_config = false;
   CLI::App app{"wsdf-slamd: 2D LiDAR SLAM daemon (RoboSense over UDP, odometry over CAN, poses on a socket)"};
   app.add_option("--config", config_path, "Configuration file")->capture_default_str();
   app.add_option("--state-dir", state_dir, "Overrides state.directory (maps and trajectories)");
-  app.add_flag("--version", version, "Print the version and exit");
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-slamd"));
   app.add_flag("--check-config", check_config, "Check the configuration, print the effective values, exit");
   CLI11_PARSE(app, argc, argv);
-  if (version) {
-    std::printf("wsdf-slamd %s\n", WSDF_VERSION);
-    return 0;
-  }
   auto logger = wsdf::runtime::MakeDaemonLogger(wsdf::runtime::StderrIsJournal());
   std::vector<std::string> errors;
   std::optional<wsdf::DaemonConfig> config = wsdf::LoadDaemonConfig(config_path, &errors);
@@ -38,7 +35,7 @@ int main(int argc, char** argv) {
     std::printf("%s\n", wsdf::DescribeDaemonConfig(*config).c_str());
     return 0;
   }
-  logger->info("wsdf-slamd {} starting with {}", WSDF_VERSION, config_path);
+  logger->info("{} starting with {}", wsdf::VersionLine("wsdf-slamd"), config_path);
   std::istringstream effective(wsdf::DescribeDaemonConfig(*config));
   for (std::string line; std::getline(effective, line);) logger->info("config: {}", line);
   wsdf::runtime::Supervisor::BlockTerminationSignals();

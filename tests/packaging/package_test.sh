@@ -30,10 +30,14 @@ out=$("$offline" --version) || fail "wsdf-offline --version exited $?"
 "$offline" --help >"$scratch/help.txt" || fail "wsdf-offline --help exited $?"
 grep -q -- "--trajectory" "$scratch/help.txt" || fail "--help does not list --trajectory"
 
+daemon=$root$WSDF_SBIN_DIR/wsdf-slamd
+out=$("$daemon" --version) || fail "wsdf-slamd --version exited $?"
+[[ $out =~ ^wsdf-slamd\ ${WSDF_VERSION//./\\.}\ \(git\ [0-9a-f]+ ]] || fail "wsdf-slamd --version printed '$out'"
+
 # The file list: every program, config and unit, nothing from the build tree.
 dpkg-deb -c "$deb" | awk '{print $NF}' | sed 's|^\./|/|' >"$scratch/files.txt"
 for program in $WSDF_PROGRAMS; do
-  [[ -x $root$WSDF_BIN_DIR/$program ]] || fail "program $program missing"
+  [[ -x $root$WSDF_BIN_DIR/$program || -x $root$WSDF_SBIN_DIR/$program ]] || fail "program $program missing"
 done
 for conffile in $WSDF_CONFFILES; do
   grep -qx "$conffile" "$scratch/files.txt" || fail "config $conffile missing"

@@ -15,6 +15,7 @@
 #include "daemon/atomic_file_writer.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "tools/carmen_drift/odometry_drift.h"
+#include "daemon/version/build_info.h"
 
 namespace {
 
@@ -36,6 +37,7 @@ void AppendFlaser(const wsdf::carmen::CarmenScan& scan, const wsdf::Pose2D& odom
 
 int main(int argc, char** argv) {
   CLI::App app{"wsdf-carmen-drift: a CARMEN log with drifting odometry and dropped scans"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-carmen-drift"));
   std::string input, output, odometry_mode = "auto";
   wsdf::OdometryDriftOptions options;
   app.add_option("LOG", input, "input CARMEN log (plain or gzip)")->required()->check(CLI::ExistingFile);

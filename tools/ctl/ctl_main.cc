@@ -17,10 +17,12 @@
 #pragma GCC diagnostic pop
 
 #include "tools/ctl/ctl_command.h"
+#include "daemon/version/build_info.h"
 
 int main(int argc, char** argv) {
   using namespace wsdf::ctl;
   CLI::App app{"wsdf-ctl: query and command a running wsdf-slamd over its pose socket"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-ctl"));
   app.require_subcommand(1);
   CtlTarget target;
   double timeout_s = 5.0;

@@ -10,6 +10,7 @@
 #pragma GCC diagnostic pop
 
 #include "tools/replay/replay_session.h"
+#include "daemon/version/build_info.h"
 
 namespace {
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
   std::string time_map_path;
   double late_ms = 5.0;
   CLI::App app{"Replay a RoboSense capture and a candump log to a daemon on loopback"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-replay"));
   app.add_option("--pcap", options.pcap, "RoboSense capture (pcap/pcapng); its UDP datagrams are sent");
   app.add_option("--candump", options.candump, "candump log; its frames go to --can-target");
   app.add_option("--host", options.udp.host, "UDP destination address (loopback unless allowed)")

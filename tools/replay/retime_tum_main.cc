@@ -10,10 +10,12 @@
 #include "daemon/files/text_file_error.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "tools/replay/replay_time_map.h"
+#include "daemon/version/build_info.h"
 
 int main(int argc, char** argv) {
   std::string map_path, in_path, out_path;
   CLI::App app{"Map a trajectory's host-clock stamps to log time through a wsdf-replay time map"};
+  app.set_version_flag("--version", wsdf::VersionLine("wsdf-retime-tum"));
   app.add_option("TRAJECTORY", in_path, "TUM trajectory stamped with host CLOCK_REALTIME")->required();
   app.add_option("--time-map", map_path, "the replay's --time-map file")->required();
   app.add_option("--out", out_path, "output TUM trajectory, stamped in log time")->required();
