@@ -7,6 +7,8 @@ front_end:
   try_alternative_predictions: true   # also match from constant-velocity and no-motion guesses, keep the best
   alternative_min_difference_m: 0.05  # ... when they differ from the odometry guess by more than this
   alternative_min_difference_deg: 2.0
+  odometry_prior_sigma_m: 0.6  # choose between the predictions' matches by cost + a prior around odometry (0: cost only)
+  odometry_prior_sigma_deg: 5.73
   max_correction_m: 1.0        # a match further than this from the prediction is rejected
   max_correction_deg: 34.38
   sensor_pose: {x_m: 0.0, y_m: 0.0, yaw_deg: 0.0}   # the 2D scan's frame in the robot's base frame

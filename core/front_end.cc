@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace wsdf {
 namespace {
@@ -45,6 +46,8 @@ std::string FrontEndOptions::Validate() const {
     if (!error.empty()) return error;
   }
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
+  if (!(odometry_prior_sigma_m >= 0.0) || !(odometry_prior_sigma_rad > 0.0))
+    return "odometry_prior_sigma_m must be >= 0 and odometry_prior_sigma_rad > 0";
   return {};
 }
 
@@ -97,6 +100,32 @@ bool FrontEnd::AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted
          std::abs(correction.yaw()) <= options_.max_correction_rad;
 }
 
+std::size_t FrontEnd::ChooseWithOdometryPrior(const Pose2D& odometry_T_map_sensor,
+                                              const std::vector<std::optional<ScanMatchResult>>& matches,
+                                              std::size_t lowest_cost) const {
+  if (!(options_.odometry_prior_sigma_m > 0.0)) return lowest_cost;
+  const ScanMatchResult& reference = *matches[lowest_cost];
+  if (reference.points_in_map <= 3 || !(reference.final_cost > 0.0)) return lowest_cost;
+  const double residual_variance =
+      2.0 * reference.final_cost / static_cast<double>(reference.points_in_map - 3);
+  const double inverse_sigma_m = 1.0 / options_.odometry_prior_sigma_m;
+  const double inverse_sigma_rad = 1.0 / options_.odometry_prior_sigma_rad;
+  std::size_t best = lowest_cost;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    if (!matches[i].has_value()) continue;
+    const Pose2D delta = odometry_T_map_sensor.inverse() * matches[i]->T_map_sensor;
+    const double prior = 0.5 * (delta.translation().squaredNorm() * inverse_sigma_m * inverse_sigma_m +
+                                delta.yaw() * delta.yaw() * inverse_sigma_rad * inverse_sigma_rad);
+    const double score = matches[i]->final_cost / residual_variance + prior;
+    if (score < best_score) {
+      best_score = score;
+      best = i;
+    }
+  }
+  return best;
+}
+
 std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
                                                 const std::optional<Pose2D>& T_odom_base) {
   if (last_stamp_.has_value() && scan.stamp < *last_stamp_) {
@@ -117,17 +146,23 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     const int screen_level = predictions.size() > 1 && matcher_->levels() > 1 ? 1 : 0;
     std::size_t best = 0;
     bool any_usable = false;
+    std::vector<std::optional<ScanMatchResult>> matches(predictions.size());
     for (std::size_t i = 0; i < predictions.size(); ++i) {
       const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
       const ScanMatchResult match = matcher_->MatchLevels(filtered.points_sensor, predicted_T_map_sensor,
                                                           matcher_->levels() - 1, screen_level);
       any_usable = any_usable || match.usable();
       if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
+      matches[i] = match;
       if (!result.matched || match.final_cost < result.match.final_cost) {
         result.match = match;
         result.matched = true;
         best = i;
       }
+    }
+    if (result.matched && predictions.front().source == PredictionSource::kOdometry) {
+      best = ChooseWithOdometryPrior(predictions.front().T_map_base * options_.T_base_sensor, matches, best);
+      result.match = *matches[best];
     }
     if (result.matched && screen_level > 0) {
       const Pose2D predicted_T_map_sensor = predictions[best].T_map_base * options_.T_base_sensor;

@@ -41,6 +41,13 @@ struct FrontEndOptions {
   bool try_alternative_predictions = true;
   double alternative_min_difference_m = 0.05;
   double alternative_min_difference_rad = 0.035;
+  /// With odometry, the choice between the predictions' matches also weighs how far each match lies from the
+  /// odometry prediction: score = cost / σ² + ½·(|Δt|²/σ_t² + Δθ²/σ_θ²), σ² the best match's residual
+  /// variance, σ_t/σ_θ these standard deviations of the odometry increment. Flat or repetitive corridors
+  /// otherwise let the no-motion prediction win on cost alone. 0 disables the prior (the lowest cost wins).
+  /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged).
+  double odometry_prior_sigma_m = 0.6;
+  double odometry_prior_sigma_rad = 0.1;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;
   double max_correction_rad = 0.6;
@@ -101,6 +108,11 @@ class FrontEnd {
   std::vector<Prediction> Predictions(SensorTime stamp, const std::optional<Pose2D>& T_odom_base) const;
   std::optional<Pose2D> ConstantVelocityPrediction(SensorTime stamp) const;
   bool AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const;
+  /// The index of the match with the best cost-plus-odometry-prior score (`lowest_cost` when the prior is
+  /// off).
+  std::size_t ChooseWithOdometryPrior(const Pose2D& odometry_T_map_sensor,
+                                      const std::vector<std::optional<ScanMatchResult>>& matches,
+                                      std::size_t lowest_cost) const;
 
   FrontEndOptions options_;
   std::unique_ptr<ScanToMapMatcher> matcher_;

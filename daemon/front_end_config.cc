@@ -79,6 +79,8 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.Read("try_alternative_predictions", &options->try_alternative_predictions);
   fields.Read("alternative_min_difference_m", &options->alternative_min_difference_m);
   fields.ReadDegrees("alternative_min_difference_deg", &options->alternative_min_difference_rad);
+  fields.Read("odometry_prior_sigma_m", &options->odometry_prior_sigma_m);
+  fields.ReadDegrees("odometry_prior_sigma_deg", &options->odometry_prior_sigma_rad);
   fields.Read("max_correction_m", &options->max_correction_m);
   fields.ReadDegrees("max_correction_deg", &options->max_correction_rad);
   YamlFields sensor = fields.Child("sensor_pose");

@@ -128,5 +128,15 @@ TEST(FrontEnd, ImplausibleMatchIsNotInsertedIntoTheMap) {
   EXPECT_EQ(front_end.stats().matches_rejected, 1u);
 }
 
+TEST(FrontEndOptions, RejectsANegativeOdometryPrior) {
+  FrontEndOptions options;
+  options.odometry_prior_sigma_m = -1.0;
+  EXPECT_NE(options.Validate(), "");
+  options.odometry_prior_sigma_m = 0.0;
+  EXPECT_EQ(options.Validate(), "");
+  options.odometry_prior_sigma_rad = 0.0;
+  EXPECT_NE(options.Validate(), "");
+}
+
 }  // namespace
 }  // namespace wsdf

@@ -30,6 +30,8 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_NEAR(options.max_correction_rad, defaults.max_correction_rad, 1e-4);
   EXPECT_NEAR(options.hector_gn.gn.max_rotation_step_rad, defaults.hector_gn.gn.max_rotation_step_rad, 1e-4);
   EXPECT_NEAR(options.alternative_min_difference_rad, defaults.alternative_min_difference_rad, 1e-4);
+  EXPECT_DOUBLE_EQ(options.odometry_prior_sigma_m, defaults.odometry_prior_sigma_m);
+  EXPECT_NEAR(options.odometry_prior_sigma_rad, defaults.odometry_prior_sigma_rad, 1e-4);
   EXPECT_EQ(options.try_alternative_predictions, defaults.try_alternative_predictions);
 }
 
