@@ -147,7 +147,7 @@ PoseGraphSummary PoseGraph2D::Optimize() {
   ceres::AutoDiffManifold<PoseManifoldFunctor, 3, 3> manifold;
   std::unique_ptr<ceres::LossFunction> loop_loss;
   const double scale = options_.loop_closure_loss_scale;
-  if (options_.loop_closure_loss == RobustLoss::kHuber) {
+  if (options_.loop_closure_loss == LoopClosureLoss::kHuber) {
     loop_loss = std::make_unique<ceres::HuberLoss>(scale);
   } else {
     loop_loss = std::make_unique<ceres::CauchyLoss>(scale);

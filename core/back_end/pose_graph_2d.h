@@ -35,12 +35,12 @@ enum class ConstraintKind {
 };
 std::string_view ToString(ConstraintKind kind);
 
-enum class RobustLoss { kHuber, kCauchy };
+enum class LoopClosureLoss { kHuber, kCauchy };
 
 struct PoseGraphOptions {
   /// Loss on loop-closure residuals (the whitened 3-vector's squared norm s): Huber or Cauchy with this scale
   /// (in units of the whitened residual, i.e. standard deviations).
-  RobustLoss loop_closure_loss = RobustLoss::kHuber;
+  LoopClosureLoss loop_closure_loss = LoopClosureLoss::kHuber;
   double loop_closure_loss_scale = 1.0;
   /// Solver budget per Optimize call: the solve stops at whichever comes first.
   int max_num_iterations = 50;

@@ -14,8 +14,8 @@
 
 namespace wsdf {
 
-class PoseGraph2D;  // core/back_end/pose_graph_2d.h, kept out of this header: its `enum class RobustLoss`
-                    // collides with core/robust_loss.h's `struct RobustLoss` in any file that includes both.
+class PoseGraph2D;  // core/back_end/pose_graph_2d.h; forward-declared so that users of the back-end do not
+                    // compile the pose graph's header.
 
 struct SlamBackEndOptions {
   /// Pose graph: Huber loss on loop closures with this scale (standard deviations), and the budget of each

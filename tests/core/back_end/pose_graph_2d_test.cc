@@ -150,7 +150,7 @@ TEST(PoseGraph2D, FalseLoopClosureDoesNotBendTheGraph) {
 
 TEST(PoseGraph2D, CauchyLossAlsoRejectsTheFalseClosure) {
   PoseGraphOptions options;
-  options.loop_closure_loss = RobustLoss::kCauchy;
+  options.loop_closure_loss = LoopClosureLoss::kCauchy;
   LoopScenario scenario(3);
   PoseGraph2D graph = scenario.Build(options, true);
   ASSERT_TRUE(graph.Optimize().usable);
