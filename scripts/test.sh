@@ -15,13 +15,16 @@ case ${1:-} in
     build_dir=$root/build-asan
     WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    ctest_args=(-LE package)
+    # Without the package test, and without the whole-recording HIL run (the daemon at 4x under ASan is not a
+    # speed the test can hold); the other HIL tests (1x excerpt, silent CAN, kill -9, Helios) do run.
+    ctest_args=(-LE package -E '^(Hil\.CsailRecording4x|SynthCli\.WholeCsailLog)$')
     ;;
   --release)
     shift
     build_dir=$root/build-release
     WSDF_BUILD_TYPE=Release "$root/scripts/build.sh" "$build_dir" -DCMAKE_INSTALL_PREFIX=/usr \
       -DWSDF_BUILD_BENCHMARKS=OFF
+    ctest_args=(-LE hil -E '^SynthCli\.WholeCsailLog$')  # the HIL tests run in the RelWithDebInfo suite
     ;;
   *)
     build_dir=$root/build

@@ -214,8 +214,7 @@ int main(int argc, char** argv) {
       SummaryJson(report, kind, peak_rss_mib, slam ? slam_runner.SummaryJson() : nlohmann::json());
   if (!outputs.Stage(trajectory_path, wsdf::FormatTumTrajectory(trajectory), &error) ||
       !wsdf::StageMapFiles(map, poses, map_prefix, &outputs, &error) ||
-      (!summary_json.empty() && !outputs.Stage(summary_json, summary.dump(2) + "
-", &error)) ||
+      (!summary_json.empty() && !outputs.Stage(summary_json, summary.dump(2) + "\n", &error)) ||
       !outputs.Commit(&error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
