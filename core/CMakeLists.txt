@@ -1,6 +1,7 @@
 # wsdf_core: pure computation. No sockets, threads, files or YAML; depends on Eigen only.
 add_library(wsdf_core STATIC)
 target_sources(wsdf_core PRIVATE
+  clock_mapper.cc
   deming_line_fit.cc
   front_end.cc
   gauss_newton_scan_matcher.cc

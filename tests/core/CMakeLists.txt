@@ -1,5 +1,6 @@
 wsdf_add_gtest(NAME core_tests
   SOURCES
+    clock_mapper_test.cc
     deming_line_fit_test.cc
     front_end_test.cc
     gauss_newton_scan_matcher_test.cc
