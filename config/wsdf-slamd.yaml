@@ -44,6 +44,20 @@ can:                             # IMU + wheel odometry over SocketCAN
                                  # unix:PATH = TEST-ONLY input, an AF_UNIX datagram socket bound at PATH that
                                  # receives 16-byte can_frame / 72-byte canfd_frame images (wsdf-replay)
   silent_timeout_s: 1.0          # no CAN frame for this long: LiDAR-only until frames come back
+  stamp_clock: host              # CAN frames carry no time; the host stamps them on receipt (kernel
+                                 # CLOCK_REALTIME). host = use that stamp (with lidar.time_source: host).
+                                 # lidar = map it into the LiDAR's packet clock through a running fit of
+                                 # MSOP packet stamps against their receive times (offset + rate); needs
+                                 # lidar.time_source: packet. For a PTP/GPS-synchronised LiDAR with an
+                                 # unsynchronised host, and for replays at N x (the fitted rate is N, so the
+                                 # odometry integrates in the log's time). CAN frames before the fit holds,
+                                 # or with the LiDAR silent longer than max_extrapolation_s, are dropped and
+                                 # counted (status: can.clock).
+  clock_fit:                     # stamp_clock lidar only
+    window_s: 10.0               # packet pairs of the last window_s seconds (host clock) make the fit
+    min_span_s: 0.5              # no mapping until the pairs span this long (and there are 20 of them)
+    jump_threshold_s: 0.25       # 3 pairs in a row this far off the line: the LiDAR clock jumped, re-fit
+    max_extrapolation_s: 1.0     # no mapping this long after the newest packet (LiDAR silent)
 
 front_end:                       # the same section as config/wsdf.yaml (daemon/front_end_config); the
   kind: wsdf-lm                  # scans are in the base frame, so sensor_pose must stay zero here

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/clock_mapper.h"
 #include "core/front_end.h"
 #include "daemon/config/can_config.h"
 #include "daemon/runtime/sensor_to_scan_options.h"
@@ -24,6 +25,14 @@ struct CanInputConfig {
   std::string interface;
   /// No CAN frame for this long: the daemon runs LiDAR-only (status says so) until frames come back, s.
   double silent_timeout_s = 1.0;
+  /// Which clock stamps CAN frames (they carry no time of their own; the host stamps them on receipt).
+  enum class StampClock {
+    kHost,   ///< The host's receive time (CLOCK_REALTIME), as the LiDAR's `time_source: host`.
+    kLidar,  ///< The receive time mapped into the LiDAR's packet clock (needs lidar.time_source: packet).
+  };
+  StampClock stamp_clock = StampClock::kHost;
+  /// stamp_clock lidar: the running fit of LiDAR packet stamps against their host receive times.
+  ClockMapperOptions clock_fit;
   /// The loaded CAN configuration (from config_file, with `interface` applied).
   CanConfig can;
 };

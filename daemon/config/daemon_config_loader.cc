@@ -153,6 +153,29 @@ void ReadCan(YamlFields fields, const std::filesystem::path& base_directory, Can
     fields.Error("interface", "unix: needs a socket path, e.g. unix:/run/wsdf-slamd/can.sock");
   fields.Read("silent_timeout_s", &can->silent_timeout_s);
   CheckRange(&fields, "silent_timeout_s", can->silent_timeout_s, 0.01, 3600.0);
+  std::string stamp_clock = can->stamp_clock == CanInputConfig::StampClock::kHost ? "host" : "lidar";
+  fields.Read("stamp_clock", &stamp_clock);
+  if (stamp_clock == "host") {
+    can->stamp_clock = CanInputConfig::StampClock::kHost;
+  } else if (stamp_clock == "lidar") {
+    can->stamp_clock = CanInputConfig::StampClock::kLidar;
+  } else {
+    fields.Error("stamp_clock", "expected host or lidar");
+  }
+  {
+    YamlFields fit = fields.Child("clock_fit");
+    ClockMapperOptions* o = &can->clock_fit;
+    fit.Read("window_s", &o->window_s);
+    CheckRange(&fit, "window_s", o->window_s, 0.5, 600.0);
+    fit.Read("min_span_s", &o->min_span_s);
+    CheckRange(&fit, "min_span_s", o->min_span_s, 0.0, 60.0);
+    fit.Read("jump_threshold_s", &o->jump_threshold_s);
+    CheckRange(&fit, "jump_threshold_s", o->jump_threshold_s, 0.001, 3600.0);
+    fit.Read("max_extrapolation_s", &o->max_extrapolation_s);
+    CheckRange(&fit, "max_extrapolation_s", o->max_extrapolation_s, 0.01, 60.0);
+    fit.Finish();
+    if (const std::string error = o->Validate(); !error.empty()) errors->push_back("can.clock_fit: " + error);
+  }
   fields.Finish();
   if (!can->enabled) return;
   if (can->config_file.is_relative()) can->config_file = base_directory / can->config_file;
@@ -209,6 +232,9 @@ std::optional<DaemonConfig> ParseDaemonConfig(std::string_view yaml_text,
   ReadLidar(top.Child("lidar"), &config.lidar, &config.udp, errors);
   ReadProjection(top.Child("projection"), &config.projection, errors);
   ReadCan(top.Child("can"), base_directory, &config.can, errors);
+  if (config.can.enabled && config.can.stamp_clock == CanInputConfig::StampClock::kLidar &&
+      config.lidar.time_source != robosense::TimeSource::kPacket)
+    errors->push_back("can.stamp_clock: lidar needs lidar.time_source: packet (the LiDAR's clock)");
   ReadRuntime(top.Child("runtime"), &config.runtime);
   YamlFields front_end = top.Child("front_end");  // Marks the key as known; read by its own reader below.
   YamlFields pose_server = top.Child("pose_server");
@@ -258,7 +284,9 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", yaw_deg: " << p.mount.yaw_rad / kRadPerDeg << "}}\n";
   out << "can: {enabled: " << c.can.enabled << ", config_file: " << c.can.config_file.string()
       << ", interface: " << (c.can.enabled ? c.can.can.socket.interface : std::string("-"))
-      << ", silent_timeout_s: " << c.can.silent_timeout_s << "}\n";
+      << ", silent_timeout_s: " << c.can.silent_timeout_s
+      << ", stamp_clock: " << (c.can.stamp_clock == CanInputConfig::StampClock::kHost ? "host" : "lidar")
+      << ", clock_fit: {window_s: " << c.can.clock_fit.window_s << "}}\n";
   out << "front_end: {kind: " << ToString(c.front_end.kind) << ", use_odometry: " << c.front_end.use_odometry
       << ", resolution_m: " << c.front_end.wsdf_lm.map.resolution_m << "}\n";
   out << "pose_server: {unix_socket_path: " << c.pose_server.unix_socket_path

@@ -81,6 +81,10 @@ std::string Pipeline::Start() {
         }
         std::lock_guard lock(mutex_);
         driver_stats_ = stats;
+        if (clock_mapper_) {
+          clock_stats_ = clock_mapper_->stats();
+          clock_fit_ = clock_mapper_->fit();
+        }
       },
       [this](UdpSourceStatus status) {
         if (status == UdpSourceStatus::kTimeout && !stopping_)
@@ -88,6 +92,11 @@ std::string Pipeline::Start() {
       });
   if (std::string error = udp_->Start(); !error.empty()) return "lidar: " + error;
   const bool can_enabled = config_.can.enabled;
+  if (can_enabled && config_.can.stamp_clock == CanInputConfig::StampClock::kLidar) {
+    clock_mapper_ = std::make_unique<ClockMapper>(config_.can.clock_fit);
+    driver_->SetPacketClockCallback(
+        [this](SensorTime host, SensorTime packet) { clock_mapper_->AddSample(host, packet); });
+  }
   if (can_enabled) {
     std::string error;
     can_input_ = CanInput::Open(
@@ -134,6 +143,13 @@ void Pipeline::OnCanFrame(const can::CanFrame& frame) {
   SensorEvent event;
   event.kind = SensorEvent::Kind::kCan;
   event.can = frame;
+  if (clock_mapper_) {
+    // Into the LiDAR's clock; before the fit holds (or when it is stale) the frame cannot be placed in
+    // time and is dropped (counted in can.clock.unmapped_*).
+    const std::optional<SensorTime> stamp = clock_mapper_->Map(frame.stamp);
+    if (!stamp) return;
+    event.can.stamp = *stamp;
+  }
   sensor_queue_.Push(std::move(event));
 }
 
@@ -337,8 +353,12 @@ nlohmann::json Pipeline::Status() const {
   robosense::RoboSenseDriverStats driver;
   SensorToScanStats projection;
   can::CanDecoderStats decoder;
+  ClockMapperStats clock_stats;
+  std::optional<ClockFit> clock_fit;
   {
     std::lock_guard lock(mutex_);
+    clock_stats = clock_stats_;
+    clock_fit = clock_fit_;
     pose = latest_pose_;
     fe = front_end_stats_;
     driver = driver_stats_;
@@ -371,6 +391,22 @@ nlohmann::json Pipeline::Status() const {
                    {"imu_samples", projection.imu_samples},
                    {"wheel_samples", projection.wheel_samples},
                    {"lidar_only_scans", lidar_only_scans_.load()}};
+  status["can"]["stamp_clock"] = clock_mapper_ ? "lidar" : "host";
+  if (clock_mapper_) {
+    nlohmann::json clock = {{"pairs_kept", clock_stats.kept},
+                            {"pairs_thinned", clock_stats.thinned},
+                            {"pairs_outliers", clock_stats.outliers},
+                            {"pairs_rejected", clock_stats.rejected},
+                            {"resets", clock_stats.resets},
+                            {"mapped_frames", clock_stats.mapped},
+                            {"unmapped_no_fit", clock_stats.unmapped_no_fit},
+                            {"unmapped_stale", clock_stats.unmapped_stale}};
+    if (clock_fit) {
+      clock["rate"] = clock_fit->rate;
+      clock["offset_s"] = ToSeconds(clock_fit->target_ref - clock_fit->source_ref) + clock_fit->offset_s;
+    }
+    status["can"]["clock"] = clock;
+  }
   status["projection"] = {{"frames", projection.frames},
                           {"scans", projection.scans},
                           {"sparse_frames", projection.sparse_frames},

@@ -19,6 +19,7 @@
 
 #include <spdlog/logger.h>
 
+#include "core/clock_mapper.h"
 #include "core/front_end.h"
 #include "daemon/config/daemon_config.h"
 #include "daemon/runtime/back_end_worker.h"
@@ -110,6 +111,9 @@ class Pipeline : public daemon::DaemonService {
   std::unique_ptr<robosense::RoboSenseDriver> driver_;
   std::unique_ptr<UdpPacketSource> udp_;
   std::unique_ptr<CanInput> can_input_;
+  /// can.stamp_clock lidar: host receive time → LiDAR packet clock, fitted from every MSOP packet and
+  /// applied to every CAN frame. Both run on the io thread, so the mapper lives there (no lock).
+  std::unique_ptr<ClockMapper> clock_mapper_;
   BoundedQueue<SensorEvent> sensor_queue_;
   BackEndWorker back_end_;
   PoseListener pose_listener_;
@@ -124,7 +128,7 @@ class Pipeline : public daemon::DaemonService {
   std::unique_ptr<SensorToScan> sensor_to_scan_;
   std::unique_ptr<FrontEnd> front_end_;
   TimeOrderingStage lidar_order_;
-  TimeOrderingStage can_order_;
+  TimeOrderingStage can_order_{TimeOrderingStage::EqualStamps::kAccept};
   ProjectedScan projected_;
 
   // Shared state.
@@ -162,6 +166,8 @@ class Pipeline : public daemon::DaemonService {
   SensorToScanStats sensor_to_scan_stats_;
   can::CanDecoderStats can_decoder_stats_;
   robosense::RoboSenseDriverStats driver_stats_;
+  ClockMapperStats clock_stats_;
+  std::optional<ClockFit> clock_fit_;
   std::uint64_t seq_ = 0;
   // Supervisor (UpdateRates) state.
   struct RateState;

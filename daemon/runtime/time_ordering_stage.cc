@@ -3,7 +3,7 @@
 namespace wsdf::runtime {
 
 bool TimeOrderingStage::Accept(SensorTime stamp) {
-  if (newest_ && stamp == *newest_) {
+  if (newest_ && stamp == *newest_ && equal_ == EqualStamps::kDuplicate) {
     ++stats_.duplicates;
     return false;
   }

@@ -65,6 +65,7 @@ void RoboSenseDriver::OnMsop(std::span<const std::uint8_t> payload, SensorTime r
   }
   SensorTime stamp = recv_time - std::chrono::duration_cast<SensorDuration>(
                                      std::chrono::duration<double>(last_packet_.duration_s));
+  if (on_packet_clock_ && last_packet_.sensor_stamp_valid) on_packet_clock_(stamp, last_packet_.sensor_stamp);
   if (options_.time_source == TimeSource::kPacket) {
     if (!last_packet_.sensor_stamp_valid) {
       ++stats_.msop_bad_timestamp;

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "core/sensor_time.h"
 #include "drivers/robosense/lidar_frame.h"
@@ -80,6 +82,9 @@ struct RoboSenseDriverStats {
 class RoboSenseDriver {
  public:
   using FrameCallback = RoboSenseFrameAssembler::FrameCallback;
+  /// The two clocks of one MSOP packet's first firing: the host's estimate (receive time minus the
+  /// packet's duration) and the LiDAR's own timestamp. Only packets with a valid timestamp.
+  using PacketClockCallback = std::function<void(SensorTime host_stamp, SensorTime packet_stamp)>;
 
   /// Preconditions: options.Validate() empty; `file_calibration`, if any, valid.
   RoboSenseDriver(const RoboSenseDriverOptions& options, FrameCallback on_frame,
@@ -87,6 +92,9 @@ class RoboSenseDriver {
 
   /// One UDP payload sent to `dst_port`, received at `recv_time`.
   void OnPacket(std::uint16_t dst_port, std::span<const std::uint8_t> payload, SensorTime recv_time);
+  /// Called from OnPacket() with the clock pair of every decoded MSOP packet (e.g. to fit a ClockMapper
+  /// from the host clock to the LiDAR's), whichever time_source stamps the frames.
+  void SetPacketClockCallback(PacketClockCallback callback) { on_packet_clock_ = std::move(callback); }
   /// Emits the frame in progress (end of a capture).
   void Flush();
 
@@ -110,6 +118,7 @@ class RoboSenseDriver {
   DecodedMsopPacket last_packet_;
   std::optional<RoboSenseDeviceInfo> device_info_;
   RoboSenseDriverStats stats_;
+  PacketClockCallback on_packet_clock_;
 };
 
 }  // namespace wsdf::robosense

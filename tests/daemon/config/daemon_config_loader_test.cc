@@ -76,6 +76,10 @@ TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
       {"state: {final_map_name: ../etc}", "state.final_map_name"},
       {"can: {silent_timeout_s: -1}", "can.silent_timeout_s"},
       {"can: {config_file: missing.yaml}", "can.config_file"},
+      {"can: {stamp_clock: gps}", "can.stamp_clock"},
+      {"can: {stamp_clock: lidar}", "can.stamp_clock: lidar needs lidar.time_source: packet"},
+      {"can: {clock_fit: {window_s: 0.1}}", "can.clock_fit.window_s"},
+      {"can: {clock_fit: {windw_s: 1}}", "can.clock_fit.windw_s"},
       {"front_end: {sensor_pose: {x_m: 0.3}}", "front_end.sensor_pose"},
       {"pose_server: {max_clients: -3}", "pose_server.max_clients"},
   };
@@ -85,6 +89,17 @@ TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
     EXPECT_FALSE(ParseDaemonConfig(text, kConfigDir, &errors)) << yaml;
     EXPECT_NE(Joined(errors).find(path), std::string::npos) << yaml << " gave: " << Joined(errors);
   }
+}
+
+TEST(DaemonConfigLoaderTest, CanFramesCanBeStampedInTheLidarClock) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> config = ParseDaemonConfig(
+      "lidar: {time_source: packet}\ncan: {stamp_clock: lidar, clock_fit: {window_s: 20.0}}\n", kConfigDir,
+      &errors);
+  ASSERT_TRUE(config) << Joined(errors);
+  EXPECT_EQ(config->can.stamp_clock, CanInputConfig::StampClock::kLidar);
+  EXPECT_EQ(config->can.clock_fit.window_s, 20.0);
+  EXPECT_NE(DescribeDaemonConfig(*config).find("stamp_clock: lidar"), std::string::npos);
 }
 
 TEST(DaemonConfigLoaderTest, BrokenYamlIsAnErrorNotAThrow) {

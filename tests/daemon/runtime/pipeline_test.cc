@@ -33,18 +33,20 @@ class PipelineTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  DaemonConfig Config(bool can_enabled) {
+  DaemonConfig Config(bool can_enabled, bool lidar_clock = false) {
     const std::string yaml =
         "state: {directory: " + (dir_ / "state").string() +
         "}\n"
         "lidar: {bind_address: 127.0.0.1, msop_port: " +
         std::to_string(test::TestPort(0)) + ", difop_port: " + std::to_string(test::TestPort(1)) +
+        (lidar_clock ? ", time_source: packet" : "") +
         "}\n"
         "projection: {mode: ring_selection, rings: [7, 8], beams: 720, max_range_m: 81.0}\n"
         "can: {enabled: " +
         (can_enabled ? "true" : "false") + ", config_file: " + WSDF_SOURCE_DIR +
-        "/config/can/example.yaml, interface: 'unix:" + (dir_ / "can.sock").string() +
-        "'}\n"
+        "/config/can/example.yaml, interface: 'unix:" + (dir_ / "can.sock").string() + "'" +
+        (lidar_clock ? ", stamp_clock: lidar, clock_fit: {min_span_s: 0.2}" : "") +
+        "}\n"
         "runtime: {front_end_priority: 0, lock_memory: false}\n";
     std::vector<std::string> errors;
     std::optional<DaemonConfig> config = ParseDaemonConfig(yaml, dir_, &errors);
@@ -103,6 +105,30 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
   EXPECT_TRUE(pipeline.Stop());
   EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
+}
+
+TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {
+  Pipeline pipeline(Config(true, true), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  SendRecording(true);  // at 2x: two seconds of the log in one of the host's
+  pipeline.UpdateRates();
+  const nlohmann::json status = pipeline.Status();
+  EXPECT_EQ(status["can"]["stamp_clock"], "lidar") << status.dump(2);
+  const nlohmann::json& clock = status["can"]["clock"];
+  ASSERT_TRUE(clock.contains("rate")) << status.dump(2);
+  EXPECT_NEAR(clock["rate"].get<double>(), 2.0, 0.2) << status.dump(2);
+  // The synthesised packets carry the log's time, so the offset is that of the log's clock to the host's.
+  EXPECT_LT(clock["offset_s"].get<double>(), -1.0e8) << status.dump(2);
+  EXPECT_GT(clock["mapped_frames"].get<int>(), 100) << status.dump(2);
+  // Frames before the fit holds cannot be placed in time; the rest reach the odometry.
+  EXPECT_GT(clock["unmapped_no_fit"].get<int>(), 0) << status.dump(2);
+  EXPECT_GT(status["can"]["wheel_samples"].get<int>(), 50) << status.dump(2);
+  EXPECT_EQ(status["can"]["out_of_order_frames"].get<int>(), 0) << status.dump(2);
+  const std::optional<daemon::PoseMessage> pose = pipeline.LatestPose();
+  ASSERT_TRUE(pose);
+  // Poses are stamped in the LiDAR's clock: the CSAIL log of December 2005.
+  EXPECT_NEAR(static_cast<double>(pose->sensor_stamp_ns) * 1e-9, 1.1348e9, 1.0e6);
+  EXPECT_TRUE(pipeline.Stop());
 }
 
 TEST_F(PipelineTest, GarbageDatagramsAreCountedAndTheLidarStillWorks) {

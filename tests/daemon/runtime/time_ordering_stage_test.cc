@@ -27,5 +27,16 @@ TEST(TimeOrderingStageTest, AcceptsAnyFirstStamp) {
   EXPECT_TRUE(stage.Accept(At(-5)));
 }
 
+TEST(TimeOrderingStageTest, EqualStampsCanBeAccepted) {
+  TimeOrderingStage stage(TimeOrderingStage::EqualStamps::kAccept);
+  const SensorTime t = SensorTimeFromSeconds(10.0);
+  EXPECT_TRUE(stage.Accept(t));
+  EXPECT_TRUE(stage.Accept(t));  // a wheel frame logged in the same tick as an IMU frame
+  EXPECT_FALSE(stage.Accept(SensorTimeFromSeconds(9.0)));
+  EXPECT_EQ(stage.stats().accepted, 2U);
+  EXPECT_EQ(stage.stats().duplicates, 0U);
+  EXPECT_EQ(stage.stats().out_of_order, 1U);
+}
+
 }  // namespace
 }  // namespace wsdf::runtime

@@ -54,6 +54,20 @@ TEST_F(RoboSenseDriverTest, HostTimeIsBackdatedByThePacketDuration) {
   EXPECT_NEAR(ToSeconds(frames_[0].stamp), 2000.0 - 1.332e-3, 1e-7);
 }
 
+TEST_F(RoboSenseDriverTest, EveryMsopPacketReportsItsHostAndPacketClocks) {
+  std::vector<std::pair<SensorTime, SensorTime>> pairs;
+  driver_->SetPacketClockCallback(
+      [&pairs](SensorTime host, SensorTime packet) { pairs.emplace_back(host, packet); });
+  for (int i = 0; i < 3; ++i) Send(i);
+  driver_->OnPacket(6699, std::vector<std::uint8_t>(10, 0), SensorTimeFromSeconds(2000.0));  // rejected
+  ASSERT_EQ(pairs.size(), 3u);
+  // Host: the receive time minus the packet's duration (the first firing); packet: its YMD stamp (µs).
+  const double duration_s = 2000.0 - ToSeconds(pairs[0].first);
+  EXPECT_NEAR(duration_s, 1.332e-3, 1e-6);
+  EXPECT_NEAR(ToSeconds(pairs[2].first), 2000.0 + 2 * 1.332e-3 - 1.332e-3, 1e-7);
+  EXPECT_NEAR(ToSeconds(pairs[2].second), 1700000000.0 + 2 * 1.332e-3, 2e-6);
+}
+
 TEST_F(RoboSenseDriverTest, PacketTimeUsesTheYmdStamp) {
   RoboSenseDriverOptions options;
   options.time_source = TimeSource::kPacket;

@@ -10,6 +10,7 @@ import json
 import os
 import select
 import signal
+import shutil
 import socket
 import subprocess
 import sys
@@ -40,22 +41,27 @@ class Daemon:
 
     def __init__(self, args, work, name="slamd", lidar_model="rs16", can=True, extra=""):
         self.args, self.work = args, work
+        # The synthesised RS-16 packets carry the log's time in their timestamps (as a PTP/GPS-synchronised
+        # LiDAR carries true time): the frames are stamped with it and CAN frames are mapped into it through
+        # the fit of packet stamps against receive times (can.stamp_clock: lidar), so a replay at N x
+        # integrates the odometry in the log's time and the trajectory is in the log's clock.
+        self.lidar_clock = lidar_model == "rs16" and can
         self.state = os.path.join(work, "state")
         self.pose_socket = os.path.join(work, "pose.sock")
         self.can_socket = os.path.join(work, "can.sock")
         self.msop, self.difop = free_port(), free_port()
         self.config = os.path.join(work, name + ".yaml")
         can_section = (
-            "can: {enabled: true, config_file: %s/config/can/example.yaml, interface: 'unix:%s'}\n"
-            % (args.source, self.can_socket)
+            "can: {enabled: true, config_file: %s/config/can/example.yaml, interface: 'unix:%s', stamp_clock: %s}\n"
+            % (args.source, self.can_socket, "lidar" if self.lidar_clock else "host")
             if can
             else "can: {enabled: false}\n"
         )
         with open(self.config, "w") as f:
             f.write(
                 "state: {directory: %s}\n" % self.state
-                + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d}\n"
-                % (lidar_model, self.msop, self.difop)
+                + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d, time_source: %s}\n"
+                % (lidar_model, self.msop, self.difop, "packet" if self.lidar_clock else "host")
                 # The synthesiser carries the CARMEN ranges on rings 7 and 8 (the -1/+1 deg lasers); the
                 # default height band tracks far worse on it (excerpt: 0.28 m / 6.8 deg vs 0.039 m / 1.5 deg
                 # on the relations), so the HIL runs select those rings, as the runtime's own tests do.
@@ -331,8 +337,11 @@ def compare_with_offline(args, work, daemon, pcap, candump, time_map):
     """The daemon's saved trajectory (mapped to log time) and wsdf-offline's on the same recording and
     configuration, scored on the CSAIL relations."""
     log_tum = os.path.join(work, "daemon-log-time.tum")
-    run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
-         "--out", log_tum])
+    if daemon.lidar_clock:  # Stamped with the packets' clock, i.e. the log's: nothing to map.
+        shutil.copyfile(os.path.join(daemon.state, "last.tum"), log_tum)
+    else:
+        run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
+             "--out", log_tum])
     offline_tum = os.path.join(work, "offline.tum")
     # The same configuration, with the capture's own ports (6699/7788) instead of the daemon's test ports.
     offline_config = os.path.join(work, "offline-config.yaml")
