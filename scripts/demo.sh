@@ -5,7 +5,7 @@
 # (wsdf-ctl subscribe --tum) receives, stops the daemon with SIGTERM (it saves its map) and writes to out/demo/:
 #   csail.pgm/.yaml/.png  the daemon's map (map_server format; PNG with the trajectory)
 #   csail.tum             the daemon's trajectory in the recording's clock (scored with wsdf-eval relations)
-#   csail.host.tum        the same, stamped with the host clock as the daemon saved it; time-map.json
+#   time-map.json         the replay's host <-> log time map (the daemon stamps in the LiDAR's = log's clock)
 #   client.tum            what the client received; status.json, wsdf-slamd.log, replay.txt
 # Usage: scripts/demo.sh [--speed N] [--no-build]  (default 4; environment WSDF_DEMO_MSOP_PORT / _DIFOP_PORT)
 #        scripts/demo.sh --offline        the benchmark path: wsdf-offline on the CARMEN log itself
@@ -42,9 +42,12 @@ run=$(mktemp -d /tmp/wsdf-demo.XXXXXX)
 rm -rf "$out/state"
 cat > "$run/wsdf-slamd.yaml" <<YAML
 state: {directory: $out/state, final_map_name: csail}
-lidar: {model: rs16, bind_address: 127.0.0.1, msop_port: ${WSDF_DEMO_MSOP_PORT:-26699}, difop_port: ${WSDF_DEMO_DIFOP_PORT:-27788}}
+# The synthesised packets carry the log's time (as a PTP/GPS-synchronised LiDAR carries true time): frames
+# are stamped with it and CAN frames are mapped into it (can.stamp_clock: lidar), so at N x the odometry
+# integrates in the log's time and the trajectory comes out in the log's clock.
+lidar: {model: rs16, bind_address: 127.0.0.1, msop_port: ${WSDF_DEMO_MSOP_PORT:-26699}, difop_port: ${WSDF_DEMO_DIFOP_PORT:-27788}, time_source: packet}
 projection: {mode: ring_selection, rings: [7, 8]}  # the synthesised recording's 2D rings (tools/synth)
-can: {enabled: true, config_file: $root/config/can/example.yaml, interface: 'unix:$run/can.sock'}
+can: {enabled: true, config_file: $root/config/can/example.yaml, interface: 'unix:$run/can.sock', stamp_clock: lidar}
 pose_server: {unix_socket_path: $run/pose.sock, tcp_enabled: false}
 runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 10.0}
 YAML
@@ -69,9 +72,7 @@ kill "$client" 2>/dev/null || true
 wait "$client" 2>/dev/null || true
 
 for ext in pgm yaml png; do mv "$out/state/csail.$ext" "$out/csail.$ext"; done
-mv "$out/state/csail.tum" "$out/csail.host.tum"
-"$bin/tools/replay/wsdf-retime-tum" "$out/csail.host.tum" --time-map "$out/time-map.json" --out "$out/csail.tum" \
-  > /dev/null
+mv "$out/state/csail.tum" "$out/csail.tum"  # in the LiDAR's (the log's) clock
 cat "$out/replay.txt"
 python3 - "$out/status.json" <<'PY'
 import json, sys

@@ -326,10 +326,13 @@ def scenario_csail(args, work):
     poses = check_map_files(daemon.state, "last")
     check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
-    # At N x the daemon stamps CAN frames with the host clock, so speeds integrate over 1/N of the log's time:
-    # its odometry is N times too short and the trajectory is not comparable with wsdf-offline's (the
-    # comparison runs at 1x, scenario excerpt_1x). Printed, not asserted, here.
+    # CAN frames are mapped into the LiDAR's (the log's) clock, so at N x the odometry integrates in log time
+    # and the trajectory is comparable with wsdf-offline's (docs/BENCHMARKS.md 5.1: at 4x the daemon scored
+    # 0.055 m, offline 0.187 m). Printed, not asserted: the two runs differ in odometry timing, and one
+    # departure in either is worth more than 10 %.
     ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
+    a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
+    print("daemon vs offline at %sx, all relations: %.4f m vs %.4f m (%+.0f %%)" % (args.speed, a, b, 100 * (a - b) / b))
     check(not failures, "; ".join(failures))
 
 
@@ -401,8 +404,8 @@ def scenario_excerpt_1x(args, work):
     check(ours["all"]["matched"] >= 0.9 * theirs["all"]["matched"] and theirs["all"]["matched"] > 50,
           "relations matched: daemon %d, offline %d" % (ours["all"]["matched"], theirs["all"]["matched"]))
     # Issue 8 asks for the daemon within 10 % of wsdf-offline on the same recording. Measured on the shared
-    # 2-core machine it is not (daemon 0.20 m / 4.5 deg vs offline 0.039 m / 1.5 deg: the daemon's yaw
-    # departs by 12 deg in the first fast turn, t+12.4 s, with the sender up to 70 ms late), so the
+    # 2-core machine it is not (daemon 0.20 m / 4.5 deg with host stamps, 0.24 m / 3.3 deg with the LiDAR
+    # clock, vs offline 0.039 m / 1.5 deg: the daemon's yaw departs by 12 deg in the first fast turn), so the
     # comparison is printed here and reported as open, not asserted: a test that fails on every run
     # would only hide the others. Both runs must score the same relations.
     print("daemon vs offline, all relations: %.4f m vs %.4f m (%+.0f %%; target within 10 %%: %s)"
