@@ -52,7 +52,8 @@ can:                             # IMU + wheel odometry over SocketCAN
                                  # unsynchronised host, and for replays at N x (the fitted rate is N, so the
                                  # odometry integrates in the log's time). CAN frames before the fit holds,
                                  # or with the LiDAR silent longer than max_extrapolation_s, are dropped and
-                                 # counted (status: can.clock).
+                                 # counted (status: can.clock). wsdf-offline --pcap --candump takes the
+                                 # candump stamps as they are (a log written in the LiDAR's clock).
   clock_fit:                     # stamp_clock lidar only
     window_s: 10.0               # packet pairs of the last window_s seconds (host clock) make the fit
     min_span_s: 0.5              # no mapping until the pairs span this long (and there are 20 of them)
