@@ -328,8 +328,8 @@ def scenario_csail(args, work):
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
     # CAN frames are mapped into the LiDAR's (the log's) clock, so at N x the odometry integrates in log time
     # and the trajectory is comparable with wsdf-offline's (docs/BENCHMARKS.md 5.1: at 4x the daemon scored
-    # 0.055 m, offline 0.187 m). Printed, not asserted: the two runs differ in odometry timing, and one
-    # departure in either is worth more than 10 %.
+    # 0.055 m and 0.430 m in two runs, offline 0.187 m). Printed, not asserted: the daemon varies run to run
+    # (one departure in a fast turn, taken or not, is worth far more than 10 %).
     ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
     a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
     print("daemon vs offline at %sx, all relations: %.4f m vs %.4f m (%+.0f %%)" % (args.speed, a, b, 100 * (a - b) / b))
