@@ -10,6 +10,7 @@ import json
 import os
 import select
 import signal
+import shutil
 import socket
 import subprocess
 import sys
@@ -40,22 +41,27 @@ class Daemon:
 
     def __init__(self, args, work, name="slamd", lidar_model="rs16", can=True, extra=""):
         self.args, self.work = args, work
+        # The synthesised RS-16 packets carry the log's time in their timestamps (as a PTP/GPS-synchronised
+        # LiDAR carries true time): the frames are stamped with it and CAN frames are mapped into it through
+        # the fit of packet stamps against receive times (can.stamp_clock: lidar), so a replay at N x
+        # integrates the odometry in the log's time and the trajectory is in the log's clock.
+        self.lidar_clock = lidar_model == "rs16" and can
         self.state = os.path.join(work, "state")
         self.pose_socket = os.path.join(work, "pose.sock")
         self.can_socket = os.path.join(work, "can.sock")
         self.msop, self.difop = free_port(), free_port()
         self.config = os.path.join(work, name + ".yaml")
         can_section = (
-            "can: {enabled: true, config_file: %s/config/can/example.yaml, interface: 'unix:%s'}\n"
-            % (args.source, self.can_socket)
+            "can: {enabled: true, config_file: %s/config/can/example.yaml, interface: 'unix:%s', stamp_clock: %s}\n"
+            % (args.source, self.can_socket, "lidar" if self.lidar_clock else "host")
             if can
             else "can: {enabled: false}\n"
         )
         with open(self.config, "w") as f:
             f.write(
                 "state: {directory: %s}\n" % self.state
-                + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d}\n"
-                % (lidar_model, self.msop, self.difop)
+                + "lidar: {model: %s, bind_address: 127.0.0.1, msop_port: %d, difop_port: %d, time_source: %s}\n"
+                % (lidar_model, self.msop, self.difop, "packet" if self.lidar_clock else "host")
                 # The synthesiser carries the CARMEN ranges on rings 7 and 8 (the -1/+1 deg lasers); the
                 # default height band tracks far worse on it (excerpt: 0.28 m / 6.8 deg vs 0.039 m / 1.5 deg
                 # on the relations), so the HIL runs select those rings, as the runtime's own tests do.
@@ -320,10 +326,13 @@ def scenario_csail(args, work):
     poses = check_map_files(daemon.state, "last")
     check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
-    # At N x the daemon stamps CAN frames with the host clock, so speeds integrate over 1/N of the log's time:
-    # its odometry is N times too short and the trajectory is not comparable with wsdf-offline's (the
-    # comparison runs at 1x, scenario excerpt_1x). Printed, not asserted, here.
+    # CAN frames are mapped into the LiDAR's (the log's) clock, so at N x the odometry integrates in log time
+    # and the trajectory is comparable with wsdf-offline's (docs/BENCHMARKS.md 5.1: at 4x the daemon scored
+    # 0.055 m and 0.430 m in two runs, offline 0.187 m). Printed, not asserted: the daemon varies run to run
+    # (one departure in a fast turn, taken or not, is worth far more than 10 %).
     ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
+    a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
+    print("daemon vs offline at %sx, all relations: %.4f m vs %.4f m (%+.0f %%)" % (args.speed, a, b, 100 * (a - b) / b))
     check(not failures, "; ".join(failures))
 
 
@@ -331,8 +340,11 @@ def compare_with_offline(args, work, daemon, pcap, candump, time_map):
     """The daemon's saved trajectory (mapped to log time) and wsdf-offline's on the same recording and
     configuration, scored on the CSAIL relations."""
     log_tum = os.path.join(work, "daemon-log-time.tum")
-    run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
-         "--out", log_tum])
+    if daemon.lidar_clock:  # Stamped with the packets' clock, i.e. the log's: nothing to map.
+        shutil.copyfile(os.path.join(daemon.state, "last.tum"), log_tum)
+    else:
+        run([tool(args, "wsdf-retime-tum"), os.path.join(daemon.state, "last.tum"), "--time-map", time_map,
+             "--out", log_tum])
     offline_tum = os.path.join(work, "offline.tum")
     # The same configuration, with the capture's own ports (6699/7788) instead of the daemon's test ports.
     offline_config = os.path.join(work, "offline-config.yaml")
@@ -392,8 +404,8 @@ def scenario_excerpt_1x(args, work):
     check(ours["all"]["matched"] >= 0.9 * theirs["all"]["matched"] and theirs["all"]["matched"] > 50,
           "relations matched: daemon %d, offline %d" % (ours["all"]["matched"], theirs["all"]["matched"]))
     # Issue 8 asks for the daemon within 10 % of wsdf-offline on the same recording. Measured on the shared
-    # 2-core machine it is not (daemon 0.20 m / 4.5 deg vs offline 0.039 m / 1.5 deg: the daemon's yaw
-    # departs by 12 deg in the first fast turn, t+12.4 s, with the sender up to 70 ms late), so the
+    # 2-core machine it is not (daemon 0.20 m / 4.5 deg with host stamps, 0.24 m / 3.3 deg with the LiDAR
+    # clock, vs offline 0.039 m / 1.5 deg: the daemon's yaw departs by 12 deg in the first fast turn), so the
     # comparison is printed here and reported as open, not asserted: a test that fails on every run
     # would only hide the others. Both runs must score the same relations.
     print("daemon vs offline, all relations: %.4f m vs %.4f m (%+.0f %%; target within 10 %%: %s)"
