@@ -15,9 +15,13 @@ case ${1:-} in
     build_dir=$root/build-asan
     WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    # Without the package test, and without the whole-recording HIL run (the daemon at 4x under ASan is not a
-    # speed the test can hold); the other HIL tests (1x excerpt, silent CAN, kill -9, Helios) do run.
-    ctest_args=(-LE package -E '^(Hil\.CsailRecording4x|SynthCli\.WholeCsailLog)$')
+    # Without the package test, without the whole-recording HIL run (the daemon at 4x under ASan is not a
+    # speed the test can hold; the other HIL tests — 1x excerpt, silent CAN, kill -9, Helios — do run), and
+    # without the three slowest searches (SlamLoop: ~200 s each, NeverPrunesTheOptimum: ~190 s, the CSAIL
+    # --slam prefix, all at -O0 + ASan; the same code runs under ASan in the shorter slam, matching and
+    # back-end tests), so that CI stays inside its budget.
+    ctest_args=(-LE package
+                -E '^(Hil\.CsailRecording4x|SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift
