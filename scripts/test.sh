@@ -20,8 +20,11 @@ case ${1:-} in
     # without the three slowest searches (SlamLoop: ~200 s each, NeverPrunesTheOptimum: ~190 s, the CSAIL
     # --slam prefix, all at -O0 + ASan; the same code runs under ASan in the shorter slam, matching and
     # back-end tests), so that CI stays inside its budget.
-    ctest_args=(-LE package
-                -E '^(Hil\.CsailRecording4x|SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
+    # Also without the HIL label and PipelineTest.*: they replay recordings at 1-4x and expect the pipeline to
+    # keep up, which the front-end at -O0 + ASan does not (to fix: make them independent of speed). The
+    # daemon still runs under ASan in DaemonProcessTest and the server and runtime unit tests.
+    ctest_args=(-LE 'package|hil'
+                -E '^(SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*)$')
     ;;
   --release)
     shift

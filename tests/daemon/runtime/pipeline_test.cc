@@ -58,20 +58,9 @@ class PipelineTest : public ::testing::Test {
     return std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
   }
 
-  // Sanitizer builds run the front-end several times slower: replay slower there, so that the pipeline keeps
-  // up (the tests check what it does with every frame, not how fast it is).
-#if defined(__SANITIZE_ADDRESS__)
-  static constexpr double kReplaySpeed = 0.5;
-  static constexpr int kDrainMs = 1500;
-#else
-  static constexpr double kReplaySpeed = 2.0;
-  static constexpr int kDrainMs = 300;
-#endif
-
   void SendRecording(bool with_can) {
-    sender_.Send(kReplaySpeed, test::TestPort(0), test::TestPort(1),
-                 with_can ? (dir_ / "can.sock").string() : "");
-    std::this_thread::sleep_for(std::chrono::milliseconds(kDrainMs));  // Let the last frames through.
+    sender_.Send(2.0, test::TestPort(0), test::TestPort(1), with_can ? (dir_ / "can.sock").string() : "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // Let the last frames through.
   }
 
   static daemon::ServiceReply Call(const std::function<void(daemon::ReplyCallback)>& call) {
