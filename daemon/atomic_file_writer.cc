@@ -16,7 +16,9 @@ std::string ErrnoMessage(const std::string& what, const std::filesystem::path& p
   return what + " " + path.string() + ": " + std::strerror(errno);
 }
 
-bool WriteAll(int fd, std::string_view contents) {
+}  // namespace
+
+bool WriteAllToFd(int fd, std::string_view contents) {
   while (!contents.empty()) {
     const ssize_t written = ::write(fd, contents.data(), contents.size());
     if (written < 0) {
@@ -27,8 +29,6 @@ bool WriteAll(int fd, std::string_view contents) {
   }
   return true;
 }
-
-}  // namespace
 
 bool WriteFileAtomically(const std::filesystem::path& path, std::string_view contents, std::string* error) {
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : ".";
@@ -44,7 +44,7 @@ bool WriteFileAtomically(const std::filesystem::path& path, std::string_view con
     return false;
   }
   const std::filesystem::path temporary(name.data());
-  bool ok = WriteAll(fd, contents);
+  bool ok = WriteAllToFd(fd, contents);
   if (!ok) *error = ErrnoMessage("cannot write", temporary);
   if (ok && ::fchmod(fd, 0644) != 0) {
     ok = false;

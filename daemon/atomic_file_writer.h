@@ -12,4 +12,8 @@ namespace wsdf {
 /// Thread-safe for distinct paths.
 bool WriteFileAtomically(const std::filesystem::path& path, std::string_view contents, std::string* error);
 
+/// Writes all of `contents` to the open file descriptor `fd`, retrying short writes and EINTR; false on an
+/// error (errno says which).
+bool WriteAllToFd(int fd, std::string_view contents);
+
 }  // namespace wsdf

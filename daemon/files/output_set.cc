@@ -1,5 +1,7 @@
 #include "daemon/files/output_set.h"
 
+#include "daemon/atomic_file_writer.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -15,18 +17,6 @@ namespace {
 
 std::string ErrnoMessage(const std::string& what, const std::filesystem::path& path, int error_number) {
   return what + " " + path.string() + ": " + std::strerror(error_number);
-}
-
-bool WriteAll(int fd, std::string_view contents) {
-  while (!contents.empty()) {
-    const ssize_t written = ::write(fd, contents.data(), contents.size());
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    contents.remove_prefix(static_cast<std::size_t>(written));
-  }
-  return true;
 }
 
 // Flushes a file written by someone else (Stage() or a writer that opened StagingPath()) to disk.
@@ -94,7 +84,7 @@ bool OutputSet::Stage(const std::filesystem::path& path, std::string_view conten
     *error = ErrnoMessage("cannot write", path, errno);
     return false;
   }
-  bool ok = WriteAll(fd, contents);
+  bool ok = WriteAllToFd(fd, contents);
   int error_number = errno;
   if (::close(fd) != 0 && ok) {
     ok = false;
