@@ -107,8 +107,10 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
         SqrtInformationFromSigmas(options_.intra_submap_sigma_m, options_.intra_submap_sigma_m,
                                   options_.intra_submap_sigma_rad));
   }
-  if (!nodes_.empty() && nodes_.back().T_odom_base.has_value() && added.T_odom_base.has_value()) {
-    const Pose2D delta = nodes_.back().T_odom_base->inverse() * *added.T_odom_base;
+  // The odometry edge reads the caller's `node.T_odom_base` (not the copy in `added`): GCC 12 -O3 warns
+  // -Wmaybe-uninitialized on the copied optional's payload, a known false positive.
+  if (!nodes_.empty() && nodes_.back().T_odom_base.has_value() && node.T_odom_base.has_value()) {
+    const Pose2D delta = nodes_.back().T_odom_base->inverse() * *node.T_odom_base;
     const double distance_m = delta.translation().norm();
     const double sigma_m = options_.odometry_sigma_m + options_.odometry_sigma_per_m * distance_m;
     const double sigma_rad = options_.odometry_sigma_rad + options_.odometry_sigma_rad_per_m * distance_m;
