@@ -94,7 +94,8 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   Node added;
   added.id = graph_->AddScanNode(T_global_local_ * node.T_local_base).value;
   added.T_local_base = node.T_local_base;
-  added.T_odom_base = node.T_odom_base;
+  added.has_odometry = node.T_odom_base.has_value();
+  if (added.has_odometry) added.T_odom_base = *node.T_odom_base;
   added.T_base_sensor = node.T_base_sensor;
   added.points_sensor = std::move(node.points_sensor);
   const std::size_t index = nodes_.size();
@@ -107,10 +108,8 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
         SqrtInformationFromSigmas(options_.intra_submap_sigma_m, options_.intra_submap_sigma_m,
                                   options_.intra_submap_sigma_rad));
   }
-  // The odometry edge reads the caller's `node.T_odom_base` (not the copy in `added`): GCC 12 -O3 warns
-  // -Wmaybe-uninitialized on the copied optional's payload, a known false positive.
-  if (!nodes_.empty() && nodes_.back().T_odom_base.has_value() && node.T_odom_base.has_value()) {
-    const Pose2D delta = nodes_.back().T_odom_base->inverse() * *node.T_odom_base;
+  if (!nodes_.empty() && nodes_.back().has_odometry && added.has_odometry) {
+    const Pose2D delta = nodes_.back().T_odom_base.inverse() * added.T_odom_base;
     const double distance_m = delta.translation().norm();
     const double sigma_m = options_.odometry_sigma_m + options_.odometry_sigma_per_m * distance_m;
     const double sigma_rad = options_.odometry_sigma_rad + options_.odometry_sigma_rad_per_m * distance_m;

@@ -118,7 +118,10 @@ class SlamBackEnd {
   struct Node {
     int id;  // ScanNodeId::value
     Pose2D T_local_base;
-    std::optional<Pose2D> T_odom_base;
+    // A flag and a plain pose, not std::optional<Pose2D>: GCC 12 -O3 reports a false -Wmaybe-uninitialized on
+    // the optional's payload when Node is copied or moved.
+    bool has_odometry = false;
+    Pose2D T_odom_base;
     Pose2D T_base_sensor;
     std::vector<Eigen::Vector2d> points_sensor;
   };
