@@ -20,11 +20,11 @@ case ${1:-} in
     # without the three slowest searches (SlamLoop: ~200 s each, NeverPrunesTheOptimum: ~190 s, the CSAIL
     # --slam prefix, all at -O0 + ASan; the same code runs under ASan in the shorter slam, matching and
     # back-end tests), so that CI stays inside its budget.
-    # Also without the HIL label and PipelineTest.*: they replay recordings at 1-4x and expect the pipeline to
-    # keep up, which the front-end at -O0 + ASan does not (to fix: make them independent of speed). The
-    # daemon still runs under ASan in DaemonProcessTest and the server and runtime unit tests.
+    # Also without the HIL label: those replay recordings at 1-4x into the real daemon and expect it to keep
+    # up, which the front-end at -O0 + ASan does not. PipelineTest.* do run: they wait until the pipeline
+    # has consumed what was sent, whatever its speed.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift

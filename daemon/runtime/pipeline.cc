@@ -27,6 +27,17 @@ std::int64_t SteadyNs(SteadyClock::time_point t) {
 /// The covariance sent when the pose was not matched (a prediction): large, i.e. unknown.
 constexpr double kUnknownVariance = 1.0e4;
 
+/// LiDAR frames waiting for the CAN odometry to cover their last point (OdometryWaitBuffer): at most this
+/// many, each at most this long (host time). CAN at 100 Hz covers a frame within about 10 ms of its last
+/// packet; at start-up with can.stamp_clock lidar the CAN frames are held until the clock fit holds
+/// (clock_fit.min_span_s, 0.5 s by default), which these bounds cover up to a replay at ~3x. A bus later
+/// than this is not waited for (the frame's pose is extrapolated, or has no odometry).
+constexpr std::size_t kOdometryWaitFrames = 16;
+constexpr auto kOdometryMaxWait = std::chrono::milliseconds(1000);
+
+/// CAN frames held until the LiDAR clock fit holds (can.stamp_clock lidar): ~0.5 s of a 300 frame/s bus.
+constexpr std::size_t kCanHeldUntilFit = 1024;
+
 std::uint64_t DriverRejections(const robosense::RoboSenseDriverStats& s) {
   return s.msop_wrong_length + s.msop_wrong_header + s.msop_bad_block_flag + s.msop_bad_azimuth +
          s.msop_bad_timestamp + s.difop_rejected + s.unknown_port;
@@ -51,6 +62,7 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
                                      config.front_end.scan_filter, config.front_end.wsdf_lm.map.resolution_m,
                                      config.state.directory}),
+      odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
       rates_(std::make_unique<RateState>()) {}
 
 Pipeline::~Pipeline() {
@@ -94,6 +106,7 @@ std::string Pipeline::Start() {
   const bool can_enabled = config_.can.enabled;
   if (can_enabled && config_.can.stamp_clock == CanInputConfig::StampClock::kLidar) {
     clock_mapper_ = std::make_unique<ClockMapper>(config_.can.clock_fit);
+    can_held_until_fit_.reserve(kCanHeldUntilFit);
     driver_->SetPacketClockCallback(
         [this](SensorTime host, SensorTime packet) { clock_mapper_->AddSample(host, packet); });
   }
@@ -140,16 +153,36 @@ void Pipeline::OnLidarFrame(LidarFrame&& frame) {
 void Pipeline::OnCanFrame(const can::CanFrame& frame) {
   can_frames_.fetch_add(1, std::memory_order_relaxed);
   last_can_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+  if (!clock_mapper_) {
+    PushCanEvent(frame, frame.stamp);
+    return;
+  }
+  // Into the LiDAR's clock. Before the fit holds the frame is held (and placed in time once it does);
+  // with a stale fit it cannot be placed and is dropped (counted in can.clock.unmapped_stale).
+  const std::optional<SensorTime> stamp = clock_mapper_->Map(frame.stamp);
+  if (!stamp) {
+    if (clock_mapper_->fit()) return;
+    if (can_held_until_fit_.size() == kCanHeldUntilFit) {
+      can_held_until_fit_.erase(can_held_until_fit_.begin());
+      can_dropped_before_fit_.fetch_add(1, std::memory_order_relaxed);
+    }
+    can_held_until_fit_.push_back(frame);
+    can_held_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  for (const can::CanFrame& held : can_held_until_fit_) {
+    if (const std::optional<SensorTime> held_stamp = clock_mapper_->Map(held.stamp))
+      PushCanEvent(held, *held_stamp);
+  }
+  can_held_until_fit_.clear();
+  PushCanEvent(frame, *stamp);
+}
+
+void Pipeline::PushCanEvent(const can::CanFrame& frame, SensorTime stamp) {
   SensorEvent event;
   event.kind = SensorEvent::Kind::kCan;
   event.can = frame;
-  if (clock_mapper_) {
-    // Into the LiDAR's clock; before the fit holds (or when it is stale) the frame cannot be placed in
-    // time and is dropped (counted in can.clock.unmapped_*).
-    const std::optional<SensorTime> stamp = clock_mapper_->Map(frame.stamp);
-    if (!stamp) return;
-    event.can.stamp = *stamp;
-  }
+  event.can.stamp = stamp;
   sensor_queue_.Push(std::move(event));
 }
 
@@ -166,12 +199,40 @@ void Pipeline::RunFrontEnd() {
   SensorEvent event;
   for (;;) {
     front_end_heartbeat_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
-    if (sensor_queue_.PopFor(&event, std::chrono::milliseconds(100))) {
+    // While frames wait for the odometry, wake up often enough to release them after their longest wait.
+    const auto timeout =
+        odometry_wait_.empty() ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5);
+    if (sensor_queue_.PopFor(&event, timeout)) {
       ProcessEvent(event);
+      events_processed_.fetch_add(1, std::memory_order_release);
     } else if (sensor_queue_.closed() && sensor_queue_.size() == 0) {
+      ReleaseWaitingFrames(true);
       return;
+    } else {
+      ReleaseWaitingFrames(false);
     }
   }
+}
+
+bool Pipeline::WaitsForOdometry() const {
+  return can_input_ != nullptr && sensor_to_scan_->has_odometry_input() &&
+         SecondsSince(last_can_steady_ns_) < config_.can.silent_timeout_s;
+}
+
+void Pipeline::ReleaseWaitingFrames(bool flush) {
+  if (odometry_wait_.empty()) return;
+  const bool give_up = flush || !WaitsForOdometry();
+  const auto covers = [this](SensorTime stamp) { return sensor_to_scan_->OdometryCovers(stamp); };
+  const auto now = SteadyClock::now();
+  while (give_up ? odometry_wait_.Flush(&released_) : odometry_wait_.PopReady(covers, now, &released_))
+    ProjectFrame(released_);
+  frames_waiting_.store(odometry_wait_.size(), std::memory_order_release);
+  std::lock_guard lock(mutex_);
+  odometry_wait_stats_ = odometry_wait_.stats();
+}
+
+void Pipeline::ProjectFrame(const SensorEvent& event) {
+  if (sensor_to_scan_->AddLidarFrame(event.lidar, &projected_)) ProcessScan(projected_, event.completed_at);
 }
 
 void Pipeline::ProcessEvent(SensorEvent& event) {
@@ -183,10 +244,19 @@ void Pipeline::ProcessEvent(SensorEvent& event) {
   };
   if (event.kind == SensorEvent::Kind::kCan) {
     if (accept(&can_order_, &can_order_stats_, event.can.stamp)) sensor_to_scan_->AddCanFrame(event.can);
+    ReleaseWaitingFrames(false);
     return;
   }
   if (!accept(&lidar_order_, &lidar_order_stats_, event.lidar.stamp)) return;
-  if (sensor_to_scan_->AddLidarFrame(event.lidar, &projected_)) ProcessScan(projected_, event.completed_at);
+  if (!WaitsForOdometry()) {
+    ReleaseWaitingFrames(true);  // Frames that waited go first, in order.
+    ProjectFrame(event);
+    return;
+  }
+  ReleaseWaitingFrames(false);
+  odometry_wait_.Push(&event, sensor_to_scan_->OdometryNeededUntil(event.lidar), SteadyClock::now());
+  frames_waiting_.store(odometry_wait_.size(), std::memory_order_release);
+  ReleaseWaitingFrames(false);
 }
 
 void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point completed_at) {
@@ -347,6 +417,10 @@ std::string Pipeline::ModeName() const {
 }
 
 nlohmann::json Pipeline::Status() const {
+  // Read in this order, before the queue's "pushed": processed == pushed then means that every event queued
+  // so far was handled, and waiting == 0 that no frame handled is still waiting for the odometry.
+  const std::uint64_t processed_before_pushed = events_processed_.load(std::memory_order_acquire);
+  const std::uint64_t waiting_before_pushed = frames_waiting_.load(std::memory_order_acquire);
   nlohmann::json status;
   std::optional<daemon::PoseMessage> pose;
   FrontEndStats fe;
@@ -400,26 +474,42 @@ nlohmann::json Pipeline::Status() const {
                             {"resets", clock_stats.resets},
                             {"mapped_frames", clock_stats.mapped},
                             {"unmapped_no_fit", clock_stats.unmapped_no_fit},
-                            {"unmapped_stale", clock_stats.unmapped_stale}};
+                            {"unmapped_stale", clock_stats.unmapped_stale},
+                            {"held_until_fit", can_held_.load()},
+                            {"dropped_before_fit", can_dropped_before_fit_.load()}};
     if (clock_fit) {
       clock["rate"] = clock_fit->rate;
       clock["offset_s"] = ToSeconds(clock_fit->target_ref - clock_fit->source_ref) + clock_fit->offset_s;
     }
     status["can"]["clock"] = clock;
   }
+  OdometryWaitStats wait;
+  {
+    std::lock_guard lock(mutex_);
+    wait = odometry_wait_stats_;
+  }
   status["projection"] = {{"frames", projection.frames},
                           {"scans", projection.scans},
                           {"sparse_frames", projection.sparse_frames},
                           {"deskewed_scans", projection.deskewed_scans},
                           {"scans_without_odometry", projection.scans_without_odometry},
-                          {"extrapolated_poses", projection.extrapolated_poses}};
+                          {"extrapolated_poses", projection.extrapolated_poses},
+                          {"odometry_wait",
+                           {{"frames", wait.frames},
+                            {"released_covered", wait.released_covered},
+                            {"released_timeout", wait.released_timeout},
+                            {"released_overflow", wait.released_overflow},
+                            {"released_flush", wait.released_flush}}}};
   const auto queue = [](const QueueCounters& c, std::size_t capacity) {
     return nlohmann::json{{"capacity", capacity},
                           {"pushed", c.pushed.load()},
                           {"dropped", c.dropped.load()},
                           {"high_water", c.high_water.load()}};
   };
-  status["queues"] = {{"sensor", queue(sensor_queue_.counters(), sensor_queue_.capacity())},
+  nlohmann::json sensor_queue = queue(sensor_queue_.counters(), sensor_queue_.capacity());
+  sensor_queue["processed"] = processed_before_pushed;
+  sensor_queue["frames_waiting_for_odometry"] = waiting_before_pushed;
+  status["queues"] = {{"sensor", sensor_queue},
                       {"back_end", queue(back_end_.queue_counters(),
                                          static_cast<std::size_t>(config_.runtime.back_end_queue_capacity))}};
   const LatencySummary latency = latency_.Summary();

@@ -26,6 +26,7 @@
 #include "daemon/runtime/bounded_queue.h"
 #include "daemon/runtime/can_input.h"
 #include "daemon/runtime/latency_recorder.h"
+#include "daemon/runtime/odometry_wait_buffer.h"
 #include "daemon/runtime/rate_limited_logger.h"
 #include "daemon/runtime/sensor_event.h"
 #include "daemon/runtime/sensor_to_scan.h"
@@ -96,8 +97,14 @@ class Pipeline : public daemon::DaemonService {
  private:
   void OnLidarFrame(LidarFrame&& frame);
   void OnCanFrame(const can::CanFrame& frame);
+  void PushCanEvent(const can::CanFrame& frame, SensorTime stamp);
   void RunFrontEnd();
   void ProcessEvent(SensorEvent& event);
+  /// Projects the waiting LiDAR frames that are ready (all of them when `flush`) and runs them.
+  void ReleaseWaitingFrames(bool flush);
+  void ProjectFrame(const SensorEvent& event);
+  /// Whether LiDAR frames wait for the odometry: CAN is open and has not fallen silent.
+  bool WaitsForOdometry() const;
   void ProcessScan(const ProjectedScan& scan, std::chrono::steady_clock::time_point completed_at);
   void Publish(const FrontEndResult& result, const ProjectedScan& scan);
   daemon::TrackingState StateFor(const FrontEndResult& result);
@@ -114,6 +121,12 @@ class Pipeline : public daemon::DaemonService {
   /// can.stamp_clock lidar: host receive time → LiDAR packet clock, fitted from every MSOP packet and
   /// applied to every CAN frame. Both run on the io thread, so the mapper lives there (no lock).
   std::unique_ptr<ClockMapper> clock_mapper_;
+  /// CAN frames received before the fit holds (io thread): mapped and queued, in order, once it does, so
+  /// that the odometry starts with the first CAN frame as wsdf-offline's does. At most
+  /// kCanHeldUntilFit; beyond, the oldest is dropped (counted).
+  std::vector<can::CanFrame> can_held_until_fit_;
+  std::atomic<std::uint64_t> can_held_{0};
+  std::atomic<std::uint64_t> can_dropped_before_fit_{0};
   BoundedQueue<SensorEvent> sensor_queue_;
   BackEndWorker back_end_;
   PoseListener pose_listener_;
@@ -130,6 +143,8 @@ class Pipeline : public daemon::DaemonService {
   TimeOrderingStage lidar_order_;
   TimeOrderingStage can_order_{TimeOrderingStage::EqualStamps::kAccept};
   ProjectedScan projected_;
+  OdometryWaitBuffer odometry_wait_;
+  SensorEvent released_;  // The slot a waiting frame is released into.
 
   // Shared state.
   std::atomic<bool> started_{false};
@@ -150,6 +165,8 @@ class Pipeline : public daemon::DaemonService {
   std::atomic<std::uint64_t> can_frames_{0};
   std::atomic<std::uint64_t> can_rejected_{0};
   std::atomic<std::uint64_t> scans_{0};
+  std::atomic<std::uint64_t> events_processed_{0};  ///< Sensor events the front-end has finished with.
+  std::atomic<std::uint64_t> frames_waiting_{0};    ///< LiDAR frames in odometry_wait_.
   std::atomic<std::uint64_t> lidar_only_scans_{0};
   std::atomic<double> lidar_rate_hz_{0.0};
   std::atomic<double> can_rate_hz_{0.0};
@@ -164,6 +181,7 @@ class Pipeline : public daemon::DaemonService {
   Pose2D T_user_map_;                        // set_pose re-anchoring of the map frame
   FrontEndStats front_end_stats_;
   SensorToScanStats sensor_to_scan_stats_;
+  OdometryWaitStats odometry_wait_stats_;
   can::CanDecoderStats can_decoder_stats_;
   robosense::RoboSenseDriverStats driver_stats_;
   ClockMapperStats clock_stats_;

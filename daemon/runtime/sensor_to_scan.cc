@@ -1,5 +1,6 @@
 #include "daemon/runtime/sensor_to_scan.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <span>
@@ -54,6 +55,21 @@ std::optional<Pose2D> SensorToScan::OdometryAt(SensorTime stamp) {
   if (!increment) return latest->pose;  // One sample only: no velocity yet.
   const double f = ahead_s / kVelocityWindowS;
   return latest->pose * Pose2D(f * increment->x(), f * increment->y(), f * increment->yaw());
+}
+
+bool SensorToScan::OdometryCovers(SensorTime stamp) const {
+  if (!integrator_) return false;
+  const std::optional<odometry::TimedPose> latest = integrator_->Latest();
+  return latest && latest->stamp >= stamp;
+}
+
+SensorTime SensorToScan::OdometryNeededUntil(const LidarFrame& frame) const {
+  double last_s = 0.0;  // As ScanProjector's reference time.
+  for (const LidarPoint& p : frame.points) {
+    if (std::isfinite(p.time_offset_s)) last_s = std::max(last_s, double{p.time_offset_s});
+  }
+  last_s += options_.projection.deskew.pose_sample_interval_s;
+  return frame.stamp + SensorDuration(std::llround(last_s * 1e9));
 }
 
 bool SensorToScan::AddLidarFrame(const LidarFrame& frame, ProjectedScan* out) {

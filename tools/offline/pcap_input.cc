@@ -35,28 +35,34 @@ class PcapInputMerger {
   /// Feeds every CAN frame stamped at or before `limit` (all of them when nullopt): called with each LiDAR
   /// packet's receive time, it gives the stages what the daemon would have received by then.
   void FeedCanUpTo(std::optional<SensorTime> limit) {
-    while (next_can_ && (!limit || next_can_->frame.stamp <= *limit)) {
-      ++report_->can_frames_read;
-      // A log's frames of different messages may share a stamp (the daemon's receive stamps never do):
-      // only a stamp older than the newest is out of order here.
-      if (newest_can_ && next_can_->frame.stamp < *newest_can_) {
-        ++report_->can_out_of_order;
-      } else {
-        newest_can_ = next_can_->frame.stamp;
-        sensor_to_scan_.AddCanFrame(next_can_->frame);
-      }
-      next_can_ = candump_->Next();
-    }
+    while (next_can_ && (!limit || next_can_->frame.stamp <= *limit)) FeedNextCan();
   }
 
   void OnFrame(const LidarFrame& frame) {
     if (!lidar_order_.Accept(frame.stamp)) return;
+    // As the daemon's front-end thread (OdometryWaitBuffer): a frame is projected once the odometry
+    // covers its last point, or when the CAN log has ended.
+    const SensorTime needed = sensor_to_scan_.OdometryNeededUntil(frame);
+    while (next_can_ && !sensor_to_scan_.OdometryCovers(needed)) FeedNextCan();
     if (!sensor_to_scan_.AddLidarFrame(frame, &projected_)) return;
     carmen::CarmenScan scan;
     scan.scan = projected_.scan;
     scan.ipc_timestamp_s = ToSeconds(projected_.scan.stamp);
     scan.odometry_pose = projected_.T_odom_base;
     log_->scans.push_back(std::move(scan));
+  }
+
+  void FeedNextCan() {
+    ++report_->can_frames_read;
+    // A log's frames of different messages may share a stamp (the daemon's receive stamps never do):
+    // only a stamp older than the newest is out of order here.
+    if (newest_can_ && next_can_->frame.stamp < *newest_can_) {
+      ++report_->can_out_of_order;
+    } else {
+      newest_can_ = next_can_->frame.stamp;
+      sensor_to_scan_.AddCanFrame(next_can_->frame);
+    }
+    next_can_ = candump_->Next();
   }
 
   void Finish() {

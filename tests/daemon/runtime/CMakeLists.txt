@@ -7,6 +7,7 @@ wsdf_target_options(wsdf_runtime_test_util)
 wsdf_add_gtest(NAME daemon_runtime_tests
   SOURCES
     bounded_queue_test.cc
+    odometry_wait_buffer_test.cc
     pipeline_test.cc
     rate_limited_logger_test.cc
     sensor_to_scan_test.cc

@@ -58,9 +58,29 @@ class PipelineTest : public ::testing::Test {
     return std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::null_sink_mt>());
   }
 
-  void SendRecording(bool with_can) {
-    sender_.Send(2.0, test::TestPort(0), test::TestPort(1), with_can ? (dir_ / "can.sock").string() : "");
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // Let the last frames through.
+  /// Sends the recording at 2x and waits until the pipeline has consumed all of it (every datagram
+  /// received, every queued event processed, no frame waiting for odometry): speed-independent, so that
+  /// the tests also hold under ASan. `extra_udp` datagrams (garbage) were sent before.
+  void SendRecording(const Pipeline& pipeline, bool with_can, std::uint64_t extra_udp = 0,
+                     std::uint64_t extra_can = 0) {
+    const std::size_t sent =
+        sender_.Send(2.0, test::TestPort(0), test::TestPort(1), with_can ? (dir_ / "can.sock").string() : "");
+    const std::uint64_t udp = sender_.lidar_datagrams() + extra_udp;
+    const std::uint64_t can = sent - sender_.lidar_datagrams() + extra_can;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    nlohmann::json status;
+    while (std::chrono::steady_clock::now() < deadline) {
+      status = pipeline.Status();
+      const nlohmann::json& queue = status["queues"]["sensor"];
+      if (status["lidar"]["datagrams"].get<std::uint64_t>() >= udp &&
+          status["can"]["frames"].get<std::uint64_t>() +
+                  status["can"]["rejected_datagrams"].get<std::uint64_t>() >=
+              can &&
+          queue["processed"] == queue["pushed"] && queue["frames_waiting_for_odometry"] == 0)
+        return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ADD_FAILURE() << "the pipeline did not consume the recording within 120 s: " << status.dump(2);
   }
 
   static daemon::ServiceReply Call(const std::function<void(daemon::ReplyCallback)>& call) {
@@ -79,7 +99,7 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   ASSERT_EQ(pipeline.Start(), "");
   EXPECT_FALSE(pipeline.LatestPose());
   EXPECT_FALSE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(1, 2, 0, done); }).ok);
-  SendRecording(true);
+  SendRecording(pipeline, true);
   pipeline.UpdateRates();
   const nlohmann::json status = pipeline.Status();
   std::printf("%s\n", pipeline.StatusLine().c_str());
@@ -110,7 +130,7 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
 TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {
   Pipeline pipeline(Config(true, true), Logger());
   ASSERT_EQ(pipeline.Start(), "");
-  SendRecording(true);  // at 2x: two seconds of the log in one of the host's
+  SendRecording(pipeline, true);  // at 2x: two seconds of the log in one of the host's
   pipeline.UpdateRates();
   const nlohmann::json status = pipeline.Status();
   EXPECT_EQ(status["can"]["stamp_clock"], "lidar") << status.dump(2);
@@ -136,7 +156,7 @@ TEST_F(PipelineTest, GarbageDatagramsAreCountedAndTheLidarStillWorks) {
   ASSERT_EQ(pipeline.Start(), "");
   test::LoopbackSender::SendGarbage(test::TestPort(0), 200);
   test::LoopbackSender::SendGarbage(test::TestPort(1), 50);
-  SendRecording(false);
+  SendRecording(pipeline, false, 250);
   const nlohmann::json status = pipeline.Status();
   EXPECT_GE(status["lidar"]["rejected_datagrams"].get<int>(), 250) << status.dump(2);
   EXPECT_GE(status["front_end"]["scans"].get<int>(), 30) << status.dump(2);
@@ -148,7 +168,7 @@ TEST_F(PipelineTest, GarbageDatagramsAreCountedAndTheLidarStillWorks) {
 TEST_F(PipelineTest, SilentCanBusDegradesToLidarOnly) {
   Pipeline pipeline(Config(true), Logger());
   ASSERT_EQ(pipeline.Start(), "");
-  SendRecording(false);  // CAN input open, nothing sent on it.
+  SendRecording(pipeline, false);  // CAN input open, nothing sent on it.
   const nlohmann::json status = pipeline.Status();
   EXPECT_EQ(status["mode"], "lidar_only_can_silent") << status.dump(2);
   EXPECT_GE(status["front_end"]["scans"].get<int>(), 30);
@@ -169,7 +189,7 @@ TEST_F(PipelineTest, GarbageOnTheCanInputIsCountedAndTheCanStillWorks) {
   for (int i = 0; i < 20; ++i)
     sendto(fd, junk, sizeof(junk), 0, reinterpret_cast<const sockaddr*>(&address), sizeof(address));
   close(fd);
-  SendRecording(true);
+  SendRecording(pipeline, true, 0, 20);
   const nlohmann::json status = pipeline.Status();
   EXPECT_EQ(status["can"]["rejected_datagrams"].get<int>(), 20) << status.dump(2);
   EXPECT_EQ(status["mode"], "lidar_and_can");

@@ -193,5 +193,43 @@ TEST_F(SensorToScanSynthTest, OdometryIsExtrapolatedOnlyAShortWayPastTheNewestCa
   EXPECT_GE(stage.stats().extrapolated_poses, 1u);
 }
 
+TEST_F(SensorToScanSynthTest, AFrameCoveredByTheOdometryGivesTheSameScanWhateverCanCameLater) {
+  // The rule the daemon's OdometryWaitBuffer and wsdf-offline follow: project a frame once the odometry
+  // covers its last point. Then CAN frames received later (a LiDAR packet delayed, a CAN burst) do not
+  // change the scan: de-skew and T_odom_base are interpolated, never extrapolated.
+  const std::vector<LidarFrame> frames = ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16);
+  const std::vector<can::CanFrame> can_frames = ReadCan();
+  ASSERT_GE(frames.size(), 30u);
+  SensorToScan just_covered(RingSelection(), &*can_);
+  std::size_t next_can = 0;
+  std::size_t compared = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f) {
+    const SensorTime last_point = just_covered.OdometryNeededUntil(frames[f]);
+    EXPECT_GT(last_point, frames[f].stamp);
+    while (next_can < can_frames.size() && !just_covered.OdometryCovers(last_point))
+      just_covered.AddCanFrame(can_frames[next_can++]);
+    if (next_can == can_frames.size()) break;
+    EXPECT_TRUE(just_covered.OdometryCovers(last_point));
+    // The same stream, with half a second more of CAN received before the frame.
+    SensorToScan ahead(RingSelection(), &*can_);
+    for (const can::CanFrame& frame : can_frames) {
+      if (frame.stamp > last_point + std::chrono::milliseconds(500)) break;
+      ahead.AddCanFrame(frame);
+    }
+    ProjectedScan a, b;
+    const bool made = just_covered.AddLidarFrame(frames[f], &a);
+    ASSERT_EQ(made, ahead.AddLidarFrame(frames[f], &b));
+    if (!made) continue;
+    ASSERT_TRUE(a.T_odom_base && b.T_odom_base);
+    EXPECT_EQ(a.scan.stamp, b.scan.stamp);
+    EXPECT_EQ(a.T_odom_base->x(), b.T_odom_base->x()) << "frame " << f;
+    EXPECT_EQ(a.T_odom_base->yaw(), b.T_odom_base->yaw()) << "frame " << f;
+    EXPECT_EQ(a.scan.ranges_m, b.scan.ranges_m) << "frame " << f;
+    ++compared;
+  }
+  EXPECT_EQ(just_covered.stats().extrapolated_poses, 0u);
+  EXPECT_GE(compared, 20u);
+}
+
 }  // namespace
 }  // namespace wsdf::runtime

@@ -7,6 +7,7 @@ Each scenario starts its own daemon (free loopback ports, a temporary state dire
 prints what it measured. Exit 0 = pass, 1 = fail, 77 = skipped (a prerequisite is genuinely missing)."""
 import argparse
 import json
+import math
 import os
 import select
 import signal
@@ -412,6 +413,57 @@ def scenario_excerpt_1x(args, work):
           % (a, b, 100 * (a - b) / b, "met" if abs(a - b) <= 0.10 * b + 0.002 else "NOT met"))
 
 
+def read_tum(path):
+    poses = {}
+    with open(path) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                v = [float(x) for x in line.split()]
+                # stamp -> (x, y, yaw) from the quaternion (qz, qw) of a planar pose
+                poses[round(v[0], 4)] = (v[1], v[2], 2.0 * math.atan2(v[6], v[7]))
+    return poses
+
+
+def pose_differences(ours_tum, theirs_tum):
+    """Per-scan differences of two trajectories on their common stamps: (common, max m, max deg)."""
+    ours, theirs = read_tum(ours_tum), read_tum(theirs_tum)
+    common = sorted(set(ours) & set(theirs))
+    max_m = max_deg = 0.0
+    for t in common:
+        a, b = ours[t], theirs[t]
+        max_m = max(max_m, math.hypot(a[0] - b[0], a[1] - b[1]))
+        d = (a[2] - b[2] + math.pi) % (2 * math.pi) - math.pi
+        max_deg = max(max_deg, abs(math.degrees(d)))
+    return len(common), len(ours), len(theirs), max_m, max_deg
+
+
+def scenario_parity(args, work):
+    """Issue 8: the daemon's trajectory matches wsdf-offline's on the same recording. A 30 s excerpt with the
+    first fast turn (scans 55..204), replayed at --speed (a speed the pipeline holds without drops), the
+    daemon's saved trajectory compared with wsdf-offline --pcap's scan by scan and on the CSAIL relations."""
+    pcap, candump = synthesise(args, work, 55, 150, "parity")
+    daemon = Daemon(args, work).start()
+    try:
+        out = replay(args, daemon, pcap, candump, args.speed)
+        scans = wait_idle(daemon, 0.5)
+        st = status(daemon)
+        lost = drops(st, out)
+        print("daemon: %d scans, drops %s, odometry wait %s" % (scans, lost, st["projection"]["odometry_wait"]))
+        check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+    finally:
+        daemon.kill()
+    ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, None)
+    common, n_ours, n_theirs, max_m, max_deg = pose_differences(
+        os.path.join(work, "daemon-log-time.tum"), os.path.join(work, "offline.tum"))
+    a, b = ours["all"]["translation_m"]["mean"], theirs["all"]["translation_m"]["mean"]
+    print("per scan, daemon vs offline: %d common stamps (daemon %d, offline %d poses), max difference %.4f m,"
+          " %.3f deg" % (common, n_ours, n_theirs, max_m, max_deg))
+    print("daemon vs offline, all relations: %.4f m vs %.4f m (%+.1f %%)" % (a, b, 100 * (a - b) / b))
+    check(all(v == 0 for v in lost.values()), "drops at %sx: %s (parity needs every scan)" % (args.speed, lost))
+    check(common >= 0.95 * n_theirs, "the trajectories share %d of %d stamps" % (common, n_theirs))
+    check(abs(a - b) <= 0.10 * b + 0.002, "the daemon is not within 10 %% of offline: %.4f m vs %.4f m" % (a, b))
+
+
 def send_garbage(daemon):
     """200 datagrams of random bytes and lengths to the MSOP and DIFOP ports."""
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
@@ -525,7 +577,8 @@ def scenario_vcan(args, work):
 
 
 SCENARIOS = {"csail": scenario_csail, "excerpt_1x": scenario_excerpt_1x, "can_silent": scenario_can_silent,
-             "kill9_during_save": scenario_kill9_during_save, "helios": scenario_helios, "vcan": scenario_vcan}
+             "kill9_during_save": scenario_kill9_during_save, "helios": scenario_helios, "vcan": scenario_vcan,
+             "parity": scenario_parity}
 
 
 def main():
