@@ -15,7 +15,7 @@ endfunction()
 wsdf_add_hil_test(CsailRecording4x csail 420 --speed 4)
 set_tests_properties(Hil.CsailRecording4x PROPERTIES FIXTURES_REQUIRED wsdf_csail_recording)
 wsdf_add_hil_test(Excerpt1xVsOfflineGapsGarbageCpu excerpt_1x 240)
-# Issue 8: the daemon's trajectory within 10 % of wsdf-offline's on the same 30 s excerpt (replayed at 2x).
+# Issue 8: the daemon's trajectory within 10 % of wsdf-offline's on the same 11 s excerpt (replayed at 2x).
 wsdf_add_hil_test(DaemonMatchesOfflineOnAnExcerpt parity 300 --speed 2)
 wsdf_add_hil_test(CanSilentTenSeconds can_silent 120)
 wsdf_add_hil_test(Kill9DuringSave kill9_during_save 180)

@@ -437,11 +437,19 @@ def pose_differences(ours_tum, theirs_tum):
     return len(common), len(ours), len(theirs), max_m, max_deg
 
 
+# Per-scan agreement of the daemon with wsdf-offline on the parity excerpt (measured: <= 0.04 m / 0.3 deg).
+PARITY_MAX_M, PARITY_MAX_DEG = 0.1, 2.0
+
+
 def scenario_parity(args, work):
-    """Issue 8: the daemon's trajectory matches wsdf-offline's on the same recording. A 30 s excerpt with the
-    first fast turn (scans 55..204), replayed at --speed (a speed the pipeline holds without drops), the
-    daemon's saved trajectory compared with wsdf-offline --pcap's scan by scan and on the CSAIL relations."""
-    pcap, candump = synthesise(args, work, 55, 150, "parity")
+    """Issue 8: the daemon's trajectory matches wsdf-offline's on the same recording. An 11 s excerpt (scans
+    55..109: drives and turns at up to ~60 deg/s), replayed at --speed (a speed the pipeline holds without
+    drops), the daemon's saved trajectory compared with wsdf-offline --pcap's scan by scan and on the CSAIL
+    relations. It stops before the first fast turn (t+12 s, ~100 deg/s): there the synthesised LiDAR shows
+    each CARMEN scan in two rotations (20 deg steps every 0.2 s) against continuous odometry, and the
+    front-end's outcome flips with sub-millisecond differences of the CAN receive stamps (docs/BENCHMARKS.md
+    8.2: the same 30 s excerpt at 2x scored +1.5 % and +111 % against offline in two runs)."""
+    pcap, candump = synthesise(args, work, 55, 55, "parity")
     daemon = Daemon(args, work).start()
     try:
         out = replay(args, daemon, pcap, candump, args.speed)
@@ -461,6 +469,9 @@ def scenario_parity(args, work):
     print("daemon vs offline, all relations: %.4f m vs %.4f m (%+.1f %%)" % (a, b, 100 * (a - b) / b))
     check(all(v == 0 for v in lost.values()), "drops at %sx: %s (parity needs every scan)" % (args.speed, lost))
     check(common >= 0.95 * n_theirs, "the trajectories share %d of %d stamps" % (common, n_theirs))
+    check(max_m <= PARITY_MAX_M and max_deg <= PARITY_MAX_DEG,
+          "per scan the daemon differs from offline by up to %.3f m / %.2f deg (bound %.2f m / %.1f deg)"
+          % (max_m, max_deg, PARITY_MAX_M, PARITY_MAX_DEG))
     check(abs(a - b) <= 0.10 * b + 0.002, "the daemon is not within 10 %% of offline: %.4f m vs %.4f m" % (a, b))
 
 
