@@ -38,6 +38,9 @@ struct SlamBackEndOptions {
   double max_refinement_correction_m = 0.3;
   /// Optimise after every n new nodes (and at Finish()).
   int optimize_every_n_nodes = 30;
+  /// Drop each node's scan points once its loop-closure search is done (they are not read again), so that
+  /// a long-running back-end (the daemon) does not keep every scan; finished submaps hold the map.
+  bool release_node_points = false;
   /// Standard deviations of the constraints. Scan-to-submap from the front-end's own match:
   double intra_submap_sigma_m = 0.02;
   double intra_submap_sigma_rad = 0.004;

@@ -50,9 +50,11 @@ class SlamSystem {
   const SlamBackEnd& back_end() const { return back_end_; }
   SlamBackEnd& mutable_back_end() { return back_end_; }
 
- private:
+  /// The front-end options with submaps on (default_scans_per_submap when the front-end's are off); the
+  /// daemon builds its front-end with them too.
   static FrontEndOptions WithSubmaps(const SlamSystemOptions& options);
 
+ private:
   FrontEnd front_end_;
   SlamBackEnd back_end_;
   std::size_t nodes_ = 0;

@@ -1,12 +1,13 @@
 #include "daemon/runtime/back_end_worker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <system_error>
 #include <utility>
 
-#include "core/map_image.h"
 #include "core/occupancy_grid.h"
 #include "core/scan_to_map_matcher.h"
+#include "core/submaps/composite_map_image.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/map_writer.h"
 
@@ -15,17 +16,34 @@ namespace {
 
 constexpr std::size_t kSaveQueueCapacity = 8;
 
+SlamBackEndOptions WithoutNodePoints(SlamBackEndOptions options) {
+  options.release_node_points = true;  // The worker keeps what the saved map needs itself.
+  return options;
+}
+
+void StoreMax(std::atomic<double>* target, double value) {
+  double current = target->load(std::memory_order_relaxed);
+  while (value > current && !target->compare_exchange_weak(current, value)) {
+  }
+}
+
 }  // namespace
 
 BackEndWorker::BackEndWorker(const BackEndWorkerOptions& options)
     : options_(options),
       scans_(options.queue_capacity, DropPolicy::kDropOldest),
-      saves_(kSaveQueueCapacity, DropPolicy::kRejectNewest) {}
+      saves_(kSaveQueueCapacity, DropPolicy::kRejectNewest),
+      slam_(WithoutNodePoints(options.slam)) {}
 
 BackEndWorker::~BackEndWorker() { StopAndDrain(); }
 
 void BackEndWorker::Start() {
   thread_ = std::thread([this] { Run(); });
+}
+
+Pose2D BackEndWorker::T_global_local() const {
+  std::lock_guard lock(correction_mutex_);
+  return T_global_local_;
 }
 
 void BackEndWorker::RequestSave(const std::string& name, const Pose2D& T_user_map,
@@ -50,66 +68,137 @@ void BackEndWorker::Run() {
     if (got_scan) Consume(std::move(scan));
     // Saves see every scan queued before them: drain the scans first.
     while (scans_.TryPop(&scan)) Consume(std::move(scan));
+    if (scans_.closed() && scans_.size() == 0 && !finished_) Finish();
     while (saves_.TryPop(&save)) Save(save);
     if (!got_scan && scans_.closed() && saves_.closed() && scans_.size() == 0 && saves_.size() == 0) return;
   }
 }
 
 void BackEndWorker::Consume(BackEndScan&& scan) {
-  trajectory_.push_back({ToSeconds(scan.stamp), scan.T_map_base});
-  stats_.poses.fetch_add(1, std::memory_order_relaxed);
-  if (!scan.inserted) return;
-  FilteredScan filtered = FilterScan(scan.scan, options_.scan_filter);
-  kept_scans_.emplace_back(scan.T_map_base, std::move(filtered.points_sensor));
-  stats_.scans_kept.fetch_add(1, std::memory_order_relaxed);
+  const auto start = std::chrono::steady_clock::now();
+  if (scan.inserted) {
+    SlamNode& node = scan.node;
+    const std::size_t index = slam_.num_nodes();
+    if (!node.submaps.empty()) {
+      recent_scans_.push_back({index, node.submaps.front()->id(), node.points_sensor, node.T_base_sensor});
+    }
+    if (node.finished) {
+      // A finished submap holds its scans: those whose oldest submap it is (or an older one) leave.
+      finished_submaps_.push_back(node.finished);
+      const int finished_id = node.finished->id();
+      while (!recent_scans_.empty() && recent_scans_.front().first_submap_id <= finished_id)
+        recent_scans_.pop_front();
+    }
+    slam_.AddNode(std::move(node));
+    slam_.ProcessQueue();
+    last_node_ = index;
+    {
+      std::lock_guard lock(correction_mutex_);
+      T_global_local_ = slam_.T_global_local();
+    }
+  }
+  records_.push_back({ToSeconds(scan.stamp), scan.T_local_base, last_node_});
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  stats_.work_ms_last.store(ms, std::memory_order_relaxed);
+  StoreMax(&stats_.work_ms_max, ms);
+  PublishCounters();
+}
+
+void BackEndWorker::Finish() {
+  finished_ = true;
+  slam_.Finish();
+  {
+    std::lock_guard lock(correction_mutex_);
+    T_global_local_ = slam_.T_global_local();
+  }
+  stats_.finished.store(true);
+  PublishCounters();
+}
+
+void BackEndWorker::PublishCounters() {
+  const SlamBackEndStats& s = slam_.stats();
+  stats_.poses.store(records_.size(), std::memory_order_relaxed);
+  stats_.nodes.store(s.nodes, std::memory_order_relaxed);
+  stats_.submaps.store(s.submaps, std::memory_order_relaxed);
+  stats_.finished_submaps.store(finished_submaps_.size(), std::memory_order_relaxed);
+  stats_.recent_scans_kept.store(recent_scans_.size(), std::memory_order_relaxed);
+  stats_.loop_closures_tried.store(s.loop_closures_tried, std::memory_order_relaxed);
+  stats_.loop_closures_accepted.store(s.loop_closures_accepted, std::memory_order_relaxed);
+  stats_.loop_closures_rejected.store(s.loop_closures_rejected, std::memory_order_relaxed);
+  stats_.optimizations.store(s.optimizations, std::memory_order_relaxed);
+  stats_.optimization_s_total.store(s.optimizer_solve_time_s, std::memory_order_relaxed);
+}
+
+std::vector<StampedPose2D> BackEndWorker::OptimisedTrajectory(const Pose2D& T_user_map) const {
+  std::vector<StampedPose2D> trajectory;
+  trajectory.reserve(records_.size());
+  for (const PoseRecord& record : records_) {
+    Pose2D pose = slam_.T_global_local() * record.T_local_base;
+    if (record.last_node.has_value()) {
+      const std::size_t n = *record.last_node;
+      pose = slam_.NodePose(n) * (slam_.NodeLocalPose(n).inverse() * record.T_local_base);
+    }
+    trajectory.push_back({record.stamp_s, T_user_map * pose});
+  }
+  return trajectory;
+}
+
+MapImage BackEndWorker::RenderMap(const Pose2D& T_user_map) const {
+  std::vector<PlacedGrid> grids;
+  grids.reserve(finished_submaps_.size() + 1);
+  for (const std::shared_ptr<const Submap>& submap : finished_submaps_)
+    grids.push_back({&submap->grid(), T_user_map * slam_.T_global_grid(*submap)});
+  // The scans no finished submap holds yet, at their nodes' optimised poses.
+  OccupancyGridOptions grid_options;
+  grid_options.resolution_m = options_.map_resolution_m;
+  OccupancyGrid recent(grid_options);
+  std::vector<Eigen::Vector2d> points_map;
+  for (const RecentScan& scan : recent_scans_) {
+    const Pose2D T_map_sensor = T_user_map * slam_.NodePose(scan.node) * scan.T_base_sensor;
+    TransformPoints(scan.points_sensor, T_map_sensor, &points_map);
+    recent.Insert(points_map, T_map_sensor.translation());
+  }
+  grids.push_back({&recent, Pose2D()});
+  return RenderCompositeMapImage(grids, options_.map_resolution_m, MapImageOptions{});
 }
 
 void BackEndWorker::Save(const SaveRequest& request) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<StampedPose2D> trajectory = trajectory_;
-  for (StampedPose2D& pose : trajectory) pose.pose = request.T_user_map * pose.pose;
-  std::vector<std::pair<Pose2D, std::vector<Eigen::Vector2d>>> scans;
-  scans.reserve(kept_scans_.size());
-  for (const auto& [T_map_base, points] : kept_scans_)
-    scans.emplace_back(request.T_user_map * T_map_base, points);
   daemon::ServiceReply reply =
-      SaveMapFiles(options_.state_directory, request.name, trajectory, scans, options_.map_resolution_m);
+      SaveMapFiles(options_.state_directory, request.name, OptimisedTrajectory(request.T_user_map),
+                   RenderMap(request.T_user_map));
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_.last_save_ms.store(ms);
   (reply.ok ? stats_.maps_saved : stats_.save_failures).fetch_add(1);
-  if (reply.ok) reply.details["save_ms"] = ms;
+  if (reply.ok) {
+    reply.details["save_ms"] = ms;
+    reply.details["submaps"] = finished_submaps_.size();
+    reply.details["recent_scans"] = recent_scans_.size();
+    reply.details["loop_closures"] = slam_.stats().loop_closures_accepted;
+  }
   request.done(std::move(reply));
 }
 
-daemon::ServiceReply BackEndWorker::SaveMapFiles(
-    const std::filesystem::path& directory, const std::string& name,
-    const std::vector<StampedPose2D>& trajectory,
-    const std::vector<std::pair<Pose2D, std::vector<Eigen::Vector2d>>>& scans, double resolution_m) {
+daemon::ServiceReply BackEndWorker::SaveMapFiles(const std::filesystem::path& directory,
+                                                 const std::string& name,
+                                                 const std::vector<StampedPose2D>& trajectory,
+                                                 const MapImage& map) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) return {false, "cannot create the state directory " + directory.string() + ": " + ec.message(), {}};
-  OccupancyGridOptions grid_options;
-  grid_options.resolution_m = resolution_m;
-  OccupancyGrid grid(grid_options);
-  std::vector<Eigen::Vector2d> points_map;
-  for (const auto& [T_map_base, points_base] : scans) {
-    TransformPoints(points_base, T_map_base, &points_map);
-    grid.Insert(points_map, T_map_base.translation());
-  }
   std::vector<Pose2D> path;
   path.reserve(trajectory.size());
   for (const StampedPose2D& pose : trajectory) path.push_back(pose.pose);
   std::string error;
   const std::filesystem::path prefix = directory / name;
-  if (!WriteMapFiles(RenderMapImage(grid, MapImageOptions{}), path, prefix.string(), &error))
-    return {false, "map not saved: " + error, {}};
+  if (!WriteMapFiles(map, path, prefix.string(), &error)) return {false, "map not saved: " + error, {}};
   const std::filesystem::path tum = directory / (name + ".tum");
   if (!WriteTumTrajectory(tum, trajectory, &error)) return {false, "trajectory not saved: " + error, {}};
   nlohmann::json details;
   details["files"] = {name + ".pgm", name + ".yaml", name + ".png", name + ".tum"};
   details["poses"] = trajectory.size();
-  details["scans"] = scans.size();
   return {true, "", details};
 }
 

@@ -1,42 +1,47 @@
 #pragma once
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
-#include <functional>
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "core/laser_scan.h"
+#include "core/map_image.h"
 #include "core/pose2d.h"
-#include "core/scan_filter.h"
 #include "core/sensor_time.h"
+#include "core/slam/slam_back_end.h"
 #include "core/stamped_pose2d.h"
+#include "core/submaps/submap.h"
 #include "daemon/runtime/bounded_queue.h"
 #include "daemon/server/daemon_service.h"
 
 namespace wsdf::runtime {
 
-/// One front-end result handed to the back-end: every scan's pose, and the scan itself when the
-/// front-end inserted it into its map.
+/// One front-end result handed to the back-end: every scan's pose, and for a scan the front-end inserted
+/// into its submaps, the pose-graph node it becomes.
 struct BackEndScan {
   SensorTime stamp{};
-  Pose2D T_map_base;  ///< In the front-end's map frame.
+  Pose2D T_local_base;  ///< In the front-end's (local) frame.
   bool inserted = false;
-  LaserScan scan;  ///< Base frame; empty unless `inserted`.
+  SlamNode node;  ///< Meaningful when `inserted` (points in the sensor frame, the submaps it went into).
 };
 
 /// Options of BackEndWorker.
 struct BackEndWorkerOptions {
-  /// Scans queued from the front-end; full: the oldest is dropped (the front-end never waits).
+  /// Scans queued from the front-end; full: the oldest is dropped (the front-end never waits). A dropped
+  /// inserted scan is a node the graph never gets (counted in the queue's `dropped`).
   std::size_t queue_capacity = 256;
-  /// How the kept scans are turned into points for the saved map.
-  ScanFilterOptions scan_filter;
-  /// Map resolution of the saved occupancy picture, metres.
+  /// The SLAM back-end: pose graph, loop closure, optimisation budget.
+  SlamBackEndOptions slam;
+  /// Resolution of the saved map picture, metres.
   double map_resolution_m = 0.05;
   /// Where maps go (the state directory only).
   std::filesystem::path state_directory;
@@ -44,18 +49,32 @@ struct BackEndWorkerOptions {
 
 /// Counters of BackEndWorker; readable from any thread.
 struct BackEndStats {
-  std::atomic<std::uint64_t> poses{0};       ///< Trajectory poses kept.
-  std::atomic<std::uint64_t> scans_kept{0};  ///< Inserted scans kept for the map.
+  std::atomic<std::uint64_t> poses{0};              ///< Trajectory poses kept (one per scan, ~40 bytes).
+  std::atomic<std::uint64_t> nodes{0};              ///< Pose-graph scan nodes.
+  std::atomic<std::uint64_t> submaps{0};            ///< Submaps known to the graph.
+  std::atomic<std::uint64_t> finished_submaps{0};   ///< Frozen submaps: they hold the map.
+  std::atomic<std::uint64_t> recent_scans_kept{0};  ///< Node scans kept until a finished submap holds them.
+  std::atomic<std::uint64_t> loop_closures_tried{0};
+  std::atomic<std::uint64_t> loop_closures_accepted{0};
+  std::atomic<std::uint64_t> loop_closures_rejected{0};
+  std::atomic<std::uint64_t> optimizations{0};
+  std::atomic<double> optimization_s_total{0.0};  ///< Ceres' solve time, summed.
+  std::atomic<double> work_ms_last{0.0};          ///< Wall time of the last node's back-end work.
+  std::atomic<double> work_ms_max{0.0};
+  std::atomic<bool> finished{false};  ///< The final optimisation ran (after Close()).
   std::atomic<std::uint64_t> maps_saved{0};
   std::atomic<std::uint64_t> save_failures{0};
   std::atomic<double> last_save_ms{0.0};
 };
 
-/// The back-end thread. Today it keeps what saving a map needs — the trajectory and the scans the front-end
-/// inserted, as points in the base frame — and writes map PGM + YAML + PNG and the TUM trajectory atomically
-/// into the state directory on request and at shutdown. THE SEAM for the SLAM back-end (pose graph, loop
-/// closure): Consume() is where each scan arrives on this thread, and SaveMapFiles() renders from the poses
-/// it holds; an optimiser replaces the poses here and publishes the map correction T_map_odom back.
+/// The back-end thread: the SLAM back-end (core SlamBackEnd: scan and submap nodes, branch-and-bound loop
+/// closure against finished submaps, Ceres pose graph) fed with the front-end's inserted scans as nodes.
+/// The front-end thread only queues (Submit never blocks; the queue drops the oldest when full) and reads
+/// the correction T_global_local (T_map_local: front-end frame → optimised map frame) under a short lock.
+/// Memory: finished submaps hold the map; a node's scan points are kept only until a finished submap holds
+/// them; the trajectory keeps one pose per scan. Saves (on request and at shutdown) render the finished
+/// submaps at their optimised poses plus the recent scans, and write map PGM + YAML + PNG and the TUM
+/// trajectory (every scan, at its node's optimised pose) atomically into the state directory.
 class BackEndWorker {
  public:
   explicit BackEndWorker(const BackEndWorkerOptions& options);
@@ -66,21 +85,25 @@ class BackEndWorker {
   void Start();
   /// Queues a scan from the front-end (never blocks; see BackEndWorkerOptions::queue_capacity).
   void Submit(BackEndScan&& scan) { scans_.Push(std::move(scan)); }
+  /// The latest correction from the front-end's frame to the optimised map frame (identity before the
+  /// first optimisation). Any thread; a short lock.
+  Pose2D T_global_local() const;
   /// Queues a map save under `name` (validated by the caller) with the map frame re-anchored by
-  /// `T_user_map` (set_pose); `done` is called from the worker thread. Refused (done called at once with an
-  /// error) when the command queue is full or the worker stopped.
+  /// `T_user_map` (set_pose); `done` is called from the worker thread after every scan queued before it.
+  /// Refused (done called at once with an error) when the command queue is full or the worker stopped.
   void RequestSave(const std::string& name, const Pose2D& T_user_map, daemon::ReplyCallback done);
-  /// Closes the queue, processes what is queued, runs the pending saves, and joins the thread.
+  /// No more scans: the worker adds what is queued and runs the final optimisation (bounded by
+  /// SlamBackEndOptions' iteration and time budget); saves requested after this see its result.
+  void Close() { scans_.Close(); }
+  /// Close(), runs the pending saves, and joins the thread.
   void StopAndDrain();
 
   const QueueCounters& queue_counters() const { return scans_.counters(); }
   const BackEndStats& stats() const { return stats_; }
 
-  /// Writes `<dir>/<name>.pgm/.yaml/.png` and `<name>.tum` from the poses and scans given. Pure I/O helper.
-  static daemon::ServiceReply SaveMapFiles(
-      const std::filesystem::path& directory, const std::string& name,
-      const std::vector<StampedPose2D>& trajectory,
-      const std::vector<std::pair<Pose2D, std::vector<Eigen::Vector2d>>>& scans, double resolution_m);
+  /// Writes `<dir>/<name>.pgm/.yaml/.png` and `<name>.tum`. Pure I/O helper.
+  static daemon::ServiceReply SaveMapFiles(const std::filesystem::path& directory, const std::string& name,
+                                           const std::vector<StampedPose2D>& trajectory, const MapImage& map);
 
  private:
   struct SaveRequest {
@@ -88,18 +111,42 @@ class BackEndWorker {
     Pose2D T_user_map;
     daemon::ReplyCallback done;
   };
+  /// Every scan's pose, tied to the last node at or before it (its correction follows that node's).
+  struct PoseRecord {
+    double stamp_s;
+    Pose2D T_local_base;
+    std::optional<std::size_t> last_node;
+  };
+  /// A node's scan, kept until a finished submap holds it.
+  struct RecentScan {
+    std::size_t node;
+    int first_submap_id;
+    std::vector<Eigen::Vector2d> points_sensor;
+    Pose2D T_base_sensor;
+  };
 
   void Run();
   void Consume(BackEndScan&& scan);
+  void Finish();
+  void PublishCounters();
   void Save(const SaveRequest& request);
+  std::vector<StampedPose2D> OptimisedTrajectory(const Pose2D& T_user_map) const;
+  MapImage RenderMap(const Pose2D& T_user_map) const;
 
   BackEndWorkerOptions options_;
   BoundedQueue<BackEndScan> scans_;
   BoundedQueue<SaveRequest> saves_;
   std::thread thread_;
   // Owned by the worker thread.
-  std::vector<StampedPose2D> trajectory_;
-  std::vector<std::pair<Pose2D, std::vector<Eigen::Vector2d>>> kept_scans_;  // T_map_base, points (base)
+  SlamBackEnd slam_;
+  std::vector<PoseRecord> records_;
+  std::optional<std::size_t> last_node_;
+  std::vector<std::shared_ptr<const Submap>> finished_submaps_;
+  std::deque<RecentScan> recent_scans_;
+  bool finished_ = false;
+  // Published to other threads.
+  mutable std::mutex correction_mutex_;
+  Pose2D T_global_local_;
   BackEndStats stats_;
 };
 

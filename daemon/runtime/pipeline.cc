@@ -11,6 +11,8 @@
 #include <boost/asio/post.hpp>
 #pragma GCC diagnostic pop
 
+#include "core/scan_filter.h"
+#include "core/slam/slam_system.h"
 #include "daemon/runtime/process_cpu_meter.h"
 #include "daemon/runtime/realtime_setup.h"
 #include "drivers/robosense/robosense_angle_file.h"
@@ -60,7 +62,7 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
                                              config.runtime.log_window_s}),
       sensor_queue_(static_cast<std::size_t>(config.runtime.sensor_queue_capacity), DropPolicy::kDropOldest),
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
-                                     config.front_end.scan_filter, config.front_end.wsdf_lm.map.resolution_m,
+                                     SlamBackEndOptions{}, config.front_end.wsdf_lm.map.resolution_m,
                                      config.state.directory}),
       odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
       rates_(std::make_unique<RateState>()) {}
@@ -127,7 +129,10 @@ std::string Pipeline::Start() {
   }
   sensor_to_scan_ =
       std::make_unique<SensorToScan>(config_.projection, can_enabled ? &config_.can.can : nullptr);
-  front_end_ = std::make_unique<FrontEnd>(config_.front_end);
+  // The SLAM system's front-end: matching against two overlapping active submaps (as wsdf-offline --slam).
+  SlamSystemOptions slam_options;
+  slam_options.front_end = config_.front_end;
+  front_end_ = std::make_unique<FrontEnd>(SlamSystem::WithSubmaps(slam_options));
   if (config_.runtime.lock_memory) {
     if (std::string error = LockAllMemory(); !error.empty())
       logger_->warn("{}; memory stays pageable (allow it with LimitMEMLOCK=infinity)", error);
@@ -179,6 +184,15 @@ void Pipeline::OnCanFrame(const can::CanFrame& frame) {
 }
 
 void Pipeline::PushCanEvent(const can::CanFrame& frame, SensorTime stamp) {
+  if (clock_mapper_) {
+    // A refit (more pairs, a better rate) can move the mapping back by a little: consecutive frames keep
+    // their receive order (clamped to the previous stamp, counted) instead of being dropped as out of order.
+    if (last_mapped_can_stamp_ && stamp < *last_mapped_can_stamp_) {
+      stamp = *last_mapped_can_stamp_;
+      can_clock_clamped_.fetch_add(1, std::memory_order_relaxed);
+    }
+    last_mapped_can_stamp_ = stamp;
+  }
   SensorEvent event;
   event.kind = SensorEvent::Kind::kCan;
   event.can = frame;
@@ -272,9 +286,16 @@ void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point co
   last_scan_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
   BackEndScan item;
   item.stamp = scan.scan.stamp;
-  item.T_map_base = result->T_map_base;
+  item.T_local_base = result->T_map_base;
   item.inserted = result->inserted;
-  if (result->inserted) item.scan = scan.scan;
+  if (result->inserted) {  // A pose-graph node, as SlamSystem::AddScan makes it.
+    item.node.T_local_base = result->T_map_base;
+    item.node.T_odom_base = scan.T_odom_base;
+    item.node.T_base_sensor = front_end_->options().T_base_sensor;
+    item.node.points_sensor = FilterScan(scan.scan, front_end_->options().scan_filter).points_sensor;
+    item.node.submaps = result->submap_insertion.submaps;
+    item.node.finished = result->submap_insertion.finished;
+  }
   back_end_.Submit(std::move(item));
 }
 
@@ -301,8 +322,10 @@ void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) 
     message.covariance = {kUnknownVariance, 0, 0, 0, kUnknownVariance, 0, 0, 0, kUnknownVariance};
   }
   {
+    // Map-frame pose = the back-end's latest correction × the front-end's pose (a short lock there).
+    const Pose2D T_global_local = back_end_.T_global_local();
     std::lock_guard lock(mutex_);
-    const Pose2D T_map_base = T_user_map_ * result.T_map_base;
+    const Pose2D T_map_base = T_user_map_ * T_global_local * result.T_map_base;
     message.seq = ++seq_;
     message.x_m = T_map_base.x();
     message.y_m = T_map_base.y();
@@ -314,7 +337,7 @@ void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) 
       message.odom_yaw_rad = T_map_odom.yaw();
     }
     latest_pose_ = message;
-    latest_T_map_base_ = result.T_map_base;
+    latest_T_map_base_ = T_global_local * result.T_map_base;
     front_end_stats_ = front_end_->stats();
     sensor_to_scan_stats_ = sensor_to_scan_->stats();
     if (const can::CanDecoderStats* decoder = sensor_to_scan_->decoder_stats()) can_decoder_stats_ = *decoder;
@@ -336,7 +359,9 @@ bool Pipeline::Stop() {
   // 2. Drain the front-end.
   sensor_queue_.Close();
   if (front_end_thread_.joinable()) front_end_thread_.join();
-  // 3. Drain the back-end and save the map.
+  // 3. No more scans: the back-end adds what is queued and runs its final optimisation (bounded by its
+  // iteration and time budget); the final save sees the result.
+  back_end_.Close();
   bool saved = true;
   if (config_.state.save_on_exit) {
     std::promise<daemon::ServiceReply> reply;
@@ -476,7 +501,8 @@ nlohmann::json Pipeline::Status() const {
                             {"unmapped_no_fit", clock_stats.unmapped_no_fit},
                             {"unmapped_stale", clock_stats.unmapped_stale},
                             {"held_until_fit", can_held_.load()},
-                            {"dropped_before_fit", can_dropped_before_fit_.load()}};
+                            {"dropped_before_fit", can_dropped_before_fit_.load()},
+                            {"clamped_to_receive_order", can_clock_clamped_.load()}};
     if (clock_fit) {
       clock["rate"] = clock_fit->rate;
       clock["offset_s"] = ToSeconds(clock_fit->target_ref - clock_fit->source_ref) + clock_fit->offset_s;
@@ -525,11 +551,27 @@ nlohmann::json Pipeline::Status() const {
                        {"p50_ms", latency.p50_ms},
                        {"p99_ms", latency.p99_ms},
                        {"max_ms", latency.max_ms}};
-  status["back_end"] = {{"poses", back_end_.stats().poses.load()},
-                        {"scans_kept", back_end_.stats().scans_kept.load()},
-                        {"maps_saved", back_end_.stats().maps_saved.load()},
-                        {"save_failures", back_end_.stats().save_failures.load()},
-                        {"last_save_ms", back_end_.stats().last_save_ms.load()}};
+  const BackEndStats& be = back_end_.stats();
+  const Pose2D T_map_local = back_end_.T_global_local();
+  status["back_end"] = {
+      {"nodes", be.nodes.load()},
+      {"submaps", be.submaps.load()},
+      {"finished_submaps", be.finished_submaps.load()},
+      {"recent_scans_kept", be.recent_scans_kept.load()},
+      {"poses", be.poses.load()},
+      {"loop_closures",
+       {{"tried", be.loop_closures_tried.load()},
+        {"accepted", be.loop_closures_accepted.load()},
+        {"rejected", be.loop_closures_rejected.load()}}},
+      {"optimizations", be.optimizations.load()},
+      {"optimization_s_total", be.optimization_s_total.load()},
+      {"work_ms_last", be.work_ms_last.load()},
+      {"work_ms_max", be.work_ms_max.load()},
+      {"final_optimization_done", be.finished.load()},
+      {"T_map_local", {{"x", T_map_local.x()}, {"y", T_map_local.y()}, {"yaw", T_map_local.yaw()}}},
+      {"maps_saved", be.maps_saved.load()},
+      {"save_failures", be.save_failures.load()},
+      {"last_save_ms", be.last_save_ms.load()}};
   status["cpu"] = {{"recent_fraction_of_one_core", cpu_recent_.load()},
                    {"since_start_fraction_of_one_core", cpu_since_start_.load()}};
   status["log_messages_suppressed"] = input_errors_.suppressed_total();

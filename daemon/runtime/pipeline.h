@@ -127,6 +127,8 @@ class Pipeline : public daemon::DaemonService {
   std::vector<can::CanFrame> can_held_until_fit_;
   std::atomic<std::uint64_t> can_held_{0};
   std::atomic<std::uint64_t> can_dropped_before_fit_{0};
+  std::optional<SensorTime> last_mapped_can_stamp_;  // io thread
+  std::atomic<std::uint64_t> can_clock_clamped_{0};
   BoundedQueue<SensorEvent> sensor_queue_;
   BackEndWorker back_end_;
   PoseListener pose_listener_;

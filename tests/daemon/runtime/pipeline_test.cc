@@ -111,6 +111,10 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   const std::optional<daemon::PoseMessage> pose = pipeline.LatestPose();
   ASSERT_TRUE(pose);
   EXPECT_GE(pose->seq, 30u);
+  // The SLAM back-end on its worker (it catches up asynchronously; its counts are checked after Stop).
+  const nlohmann::json& back_end = status["back_end"];
+  EXPECT_EQ(status["queues"]["back_end"]["dropped"].get<int>(), 0);
+  EXPECT_FALSE(back_end["final_optimization_done"].get<bool>());
   EXPECT_EQ(pose->state, daemon::TrackingState::kTracking);
   EXPECT_GT(pose->match_score, 0.5);
 
@@ -121,10 +125,18 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   EXPECT_TRUE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(10.0, -5.0, 1.0, done); }).ok);
   const daemon::ServiceReply saved = Call([&](daemon::ReplyCallback done) { pipeline.SaveMap("lab", done); });
   ASSERT_TRUE(saved.ok) << saved.error;
+  EXPECT_GE(saved.details["poses"].get<int>(), 30) << saved.details.dump();
+  EXPECT_TRUE(saved.details.contains("submaps")) << saved.details.dump();
   for (const char* file : {"lab.pgm", "lab.yaml", "lab.png", "lab.tum"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
   EXPECT_TRUE(pipeline.Stop());
   EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
+  // Stop ran the back-end's final optimisation before the final save.
+  const nlohmann::json after = pipeline.Status()["back_end"];
+  EXPECT_TRUE(after["final_optimization_done"].get<bool>()) << after.dump(2);
+  EXPECT_GE(after["optimizations"].get<int>(), 1) << after.dump(2);
+  EXPECT_GE(after["submaps"].get<int>(), 1) << after.dump(2);
+  EXPECT_EQ(after["nodes"], status["front_end"]["inserted"]) << after.dump(2);
 }
 
 TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {

@@ -338,8 +338,8 @@ def scenario_csail(args, work):
 
 
 def compare_with_offline(args, work, daemon, pcap, candump, time_map):
-    """The daemon's saved trajectory (mapped to log time) and wsdf-offline's on the same recording and
-    configuration, scored on the CSAIL relations."""
+    """The daemon's saved trajectory (mapped to log time) and wsdf-offline --slam's on the same recording
+    and configuration, scored on the CSAIL relations."""
     log_tum = os.path.join(work, "daemon-log-time.tum")
     if daemon.lidar_clock:  # Stamped with the packets' clock, i.e. the log's: nothing to map.
         shutil.copyfile(os.path.join(daemon.state, "last.tum"), log_tum)
@@ -352,8 +352,9 @@ def compare_with_offline(args, work, daemon, pcap, candump, time_map):
     with open(daemon.config) as f, open(offline_config, "w") as g:
         g.write(f.read().replace("msop_port: %d" % daemon.msop, "msop_port: 6699")
                 .replace("difop_port: %d" % daemon.difop, "difop_port: 7788"))
+    # --slam: the daemon runs the whole SLAM system (front-end on submaps, back-end on its worker thread).
     run([tool(args, "wsdf-offline"), "--pcap", pcap, "--candump", candump, "--daemon-config", offline_config,
-         "--trajectory", offline_tum, "--map", os.path.join(work, "offline-map")], timeout=900)
+         "--slam", "--trajectory", offline_tum, "--map", os.path.join(work, "offline-map")], timeout=900)
     ours, _ = relations(args, log_tum)
     theirs, _ = relations(args, offline_tum)
     for who, r in (("daemon ", ours), ("offline", theirs)):
@@ -384,9 +385,10 @@ def scenario_excerpt_1x(args, work):
         lost = drops(st, out)
         gap = subscriber.max_gap_s(skip_first=1)
         print("1x: %d scans, %d poses, max pose gap %.3f s (bound %.2f s), daemon CPU %.2f %% of one core "
-              "(user+sys %.2f s / wall %.2f s), rejected datagrams %d, drops %s"
+              "(user+sys %.2f s / wall %.2f s), rejected datagrams %d, drops %s, latency p50 %.2f ms p99 %.2f ms"
               % (scans, len(subscriber.poses), gap, GAP_BOUND_1X_S, 100 * cpu / wall, cpu, wall,
-                 st["lidar"]["rejected_datagrams"], lost))
+                 st["lidar"]["rejected_datagrams"], lost, st["latency"]["p50_ms"], st["latency"]["p99_ms"]))
+        print("back-end: %s" % json.dumps(st.get("back_end", {})))
         check(daemon.process.poll() is None, "wsdf-slamd died")
         check(st["lidar"]["rejected_datagrams"] >= 200, "garbage datagrams were not counted as rejected")
         lost["udp_lost"] += 200  # The garbage datagrams were received too (sent - received).
