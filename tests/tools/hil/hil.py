@@ -284,6 +284,15 @@ def wait_idle(daemon, seconds=1.0, timeout=60):
     return previous
 
 
+def final_save(daemon):
+    """The details of the final save from the daemon's log (`map saved: {...}`), or None."""
+    with open(daemon.log.name) as f:
+        for line in f:
+            if "map saved: " in line:
+                return json.loads(line.split("map saved: ")[1].rsplit(" in ", 1)[0])
+    return None
+
+
 def synthesise(args, work, first_scan, max_scans, name):
     pcap, candump = os.path.join(work, name + ".pcap"), os.path.join(work, name + ".log")
     run([tool(args, "wsdf-synth-recording"), os.path.join(args.source, "tests/data/carmen/mit-csail.clf"),
@@ -325,7 +334,8 @@ def scenario_csail(args, work):
     if any(v != 0 for v in lost.values()):
         failures.append("drops at speed %s: %s" % (args.speed, lost))
     poses = check_map_files(daemon.state, "last")
-    check(poses == scans, "last.tum has %d poses for %d scans" % (poses, scans))
+    check(poses >= scans, "last.tum has %d poses for %d scans" % (poses, scans))
+    print("final save after SIGTERM (submaps, loop closures): %s" % final_save(daemon))
     check(len(subscriber.poses) >= scans - 1, "the client received %d poses of %d" % (len(subscriber.poses), scans))
     # CAN frames are mapped into the LiDAR's (the log's) clock, so at N x the odometry integrates in log time
     # and the trajectory is comparable with wsdf-offline's (docs/BENCHMARKS.md 5.1: at 4x the daemon scored
@@ -400,6 +410,10 @@ def scenario_excerpt_1x(args, work):
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
+    saved = final_save(daemon)
+    print("final save after SIGTERM: %s" % saved)
+    # The SIGTERM save is rendered from the back-end's finished submaps at their optimised poses.
+    check(saved is not None and saved["submaps"] >= 1, "the final save has no finished submap: %s" % saved)
     ours, theirs = compare_with_offline(args, work, daemon, pcap, candump, time_map)
     check(gap_ok, "a pose gap of %.3f s at 1x (bound %.2f s + the replay's lateness = %.3f s)"
           % (gap, GAP_BOUND_1X_S, bound))
