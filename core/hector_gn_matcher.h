@@ -34,6 +34,8 @@ class HectorGnMatcher final : public ScanToMapMatcher {
   std::size_t MemoryBytes() const override;
 
   const OccupancyGrid& level(int index) const { return levels_[static_cast<std::size_t>(index)]; }
+  /// For loading a saved map (OccupancyGrid::RestoreCell).
+  OccupancyGrid& mutable_level(int index) { return levels_[static_cast<std::size_t>(index)]; }
 
  private:
   std::vector<OccupancyGrid> levels_;

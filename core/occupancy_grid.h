@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -57,6 +58,11 @@ class OccupancyGrid final : public ScanResidualField {
 
   const GridGeometry& geometry() const { return geometry_; }
   const TiledGrid<OccupancyCell>& cells() const { return grid_; }
+  /// Sets one cell as saved (loading a saved map). Later insertions count updates from past its stamp.
+  void RestoreCell(const Eigen::Vector2i& index, const OccupancyCell& cell) {
+    grid_.At(index) = cell;
+    update_index_ = std::max(update_index_, cell.last_update);
+  }
   std::size_t MemoryBytes() const { return grid_.MemoryBytes(); }
 
  private:

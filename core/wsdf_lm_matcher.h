@@ -35,6 +35,8 @@ class WsdfLmMatcher final : public ScanToMapMatcher {
 
   /// Level 0 is the finest.
   const WsdfMap& level(int index) const { return levels_[static_cast<std::size_t>(index)]; }
+  /// For loading a saved map (WsdfMap::RestoreCell).
+  WsdfMap& mutable_level(int index) { return levels_[static_cast<std::size_t>(index)]; }
   /// Statistics of the last insertion into the finest level.
   const WsdfIntegrationStats& last_integration() const { return last_integration_; }
 

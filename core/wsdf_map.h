@@ -68,6 +68,10 @@ class WsdfMap final : public ScanResidualField {
 
   /// The cell at `index`, or nullptr if its tile was never written.
   const WsdfCell* FindCell(const Eigen::Vector2i& index) const { return grid_.Find(index); }
+  /// Every cell of the allocated tiles (known or not), for saving the map.
+  const TiledGrid<WsdfCell>& cells() const { return grid_; }
+  /// Sets one cell as saved (loading a saved map; never while integrating scans).
+  void RestoreCell(const Eigen::Vector2i& index, const WsdfCell& cell) { grid_.At(index) = cell; }
   const GridGeometry& geometry() const { return geometry_; }
   const WsdfMapOptions& options() const { return options_; }
   std::size_t MemoryBytes() const { return grid_.MemoryBytes(); }

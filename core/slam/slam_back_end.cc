@@ -7,6 +7,7 @@
 
 #include "core/back_end/pose_graph_2d.h"
 #include "core/matching/probability_grid.h"
+#include "core/slam/slam_state.h"
 
 namespace wsdf {
 
@@ -94,6 +95,7 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   Node added;
   added.id = graph_->AddScanNode(T_global_local_ * node.T_local_base).value;
   added.T_local_base = node.T_local_base;
+  added.stamp = node.stamp;
   added.has_odometry = node.T_odom_base.has_value();
   if (added.has_odometry) added.T_odom_base = *node.T_odom_base;
   added.T_base_sensor = node.T_base_sensor;
@@ -173,6 +175,19 @@ bool SlamBackEnd::TryLoopClosure(std::size_t node_index, const FinishedSubmap& c
       SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
                                 options_.loop_closure_sigma_rad));
   return true;
+}
+
+void SlamBackEnd::ExportState(SlamState* state) const {
+  state->submaps.clear();
+  for (const std::shared_ptr<const Submap>& submap : submaps_) {
+    state->submaps.push_back(
+        {submap, graph_->SubmapPose(SubmapNode(submap_nodes_[static_cast<std::size_t>(submap->id())])), {}});
+  }
+  state->nodes.clear();
+  for (const Node& node : nodes_)
+    state->nodes.push_back({node.stamp, graph_->ScanPose(ScanNode(node.id)), node.T_local_base});
+  state->constraints = graph_->constraints();
+  state->T_global_local = T_global_local_;
 }
 
 void SlamBackEnd::AddLoopClosureForTesting(std::size_t node, int submap_id, const Pose2D& T_submap_base) {

@@ -10,10 +10,12 @@
 
 #include "core/matching/branch_and_bound_scan_matcher.h"
 #include "core/pose2d.h"
+#include "core/sensor_time.h"
 #include "core/submaps/submap.h"
 
 namespace wsdf {
 
+struct SlamState;   // core/slam/slam_state.h
 class PoseGraph2D;  // core/back_end/pose_graph_2d.h; forward-declared so that users of the back-end do not
                     // compile the pose graph's header.
 
@@ -56,6 +58,7 @@ struct SlamBackEndOptions {
 
 /// What the front-end hands the back-end for one inserted scan: a node of the pose graph.
 struct SlamNode {
+  SensorTime stamp{};                 ///< The scan's stamp.
   Pose2D T_local_base;                ///< The front-end's estimate in its local frame.
   std::optional<Pose2D> T_odom_base;  ///< Odometry at the scan, if any.
   Pose2D T_base_sensor;
@@ -111,12 +114,17 @@ class SlamBackEnd {
   const std::vector<std::shared_ptr<const Submap>>& submaps() const { return submaps_; }
   const SlamBackEndStats& stats() const { return stats_; }
 
+  /// Fills the submaps (all of them, at their optimised poses), the pose graph and T_global_local of
+  /// `state`; call after Finish() so that no submap is written any more.
+  void ExportState(SlamState* state) const;
+
   /// Lets tests inject a constraint (a false loop closure) as if a search had found it.
   void AddLoopClosureForTesting(std::size_t node, int submap_id, const Pose2D& T_submap_base);
 
  private:
   struct Node {
     int id;  // ScanNodeId::value
+    SensorTime stamp{};
     Pose2D T_local_base;
     // A flag and a plain pose, not std::optional<Pose2D>: GCC 12 -O3 reports a false -Wmaybe-uninitialized on
     // the optional's payload when Node is copied or moved.

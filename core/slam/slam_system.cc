@@ -33,6 +33,7 @@ std::optional<SlamScanResult> SlamSystem::AddScan(const LaserScan& scan,
   result.T_global_base = back_end_.T_global_local() * result.front_end.T_map_base;
   if (result.front_end.inserted) {
     SlamNode node;
+    node.stamp = scan.stamp;
     node.T_local_base = result.front_end.T_map_base;
     node.T_odom_base = T_odom_base;
     node.T_base_sensor = front_end_.options().T_base_sensor;
@@ -43,6 +44,13 @@ std::optional<SlamScanResult> SlamSystem::AddScan(const LaserScan& scan,
     result.node = nodes_++;
   }
   return result;
+}
+
+SlamState SlamSystem::ExportState() const {
+  SlamState state;
+  state.front_end = front_end_.options();
+  back_end_.ExportState(&state);
+  return state;
 }
 
 }  // namespace wsdf

@@ -8,6 +8,7 @@
 #include "core/laser_scan.h"
 #include "core/pose2d.h"
 #include "core/slam/slam_back_end.h"
+#include "core/slam/slam_state.h"
 
 namespace wsdf {
 
@@ -46,6 +47,9 @@ class SlamSystem {
   void Finish() { back_end_.Finish(); }
 
   const Pose2D& T_global_local() const { return back_end_.T_global_local(); }
+  /// The map for saving or for localisation (Localiser): call after Finish(). Every submap is in it, the
+  /// active ones too (nothing writes them after Finish()); they are frozen from then on.
+  SlamState ExportState() const;
   const FrontEnd& front_end() const { return front_end_; }
   const SlamBackEnd& back_end() const { return back_end_; }
   SlamBackEnd& mutable_back_end() { return back_end_; }

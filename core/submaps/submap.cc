@@ -11,6 +11,16 @@ Submap::Submap(int id, const Pose2D& T_local_submap, std::unique_ptr<ScanToMapMa
   assert(matcher_ != nullptr);
 }
 
+std::shared_ptr<const Submap> Submap::Restore(int id, const Pose2D& T_local_submap,
+                                              std::unique_ptr<ScanToMapMatcher> matcher, OccupancyGrid grid,
+                                              std::size_t num_scans) {
+  auto submap = std::make_shared<Submap>(id, T_local_submap, std::move(matcher), OccupancyGridOptions{});
+  submap->grid_ = std::move(grid);
+  submap->num_scans_ = num_scans;
+  submap->finished_ = true;
+  return submap;
+}
+
 void Submap::Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
                     const Pose2D& T_local_sensor) {
   assert(!finished_ && "a finished submap is immutable");

@@ -22,6 +22,10 @@ class Submap {
  public:
   Submap(int id, const Pose2D& T_local_submap, std::unique_ptr<ScanToMapMatcher> matcher,
          const OccupancyGridOptions& grid_options);
+  /// A finished submap restored from a saved state: its filled matcher and grid, frozen from the start.
+  static std::shared_ptr<const Submap> Restore(int id, const Pose2D& T_local_submap,
+                                               std::unique_ptr<ScanToMapMatcher> matcher, OccupancyGrid grid,
+                                               std::size_t num_scans);
 
   int id() const { return id_; }
   const Pose2D& T_local_submap() const { return T_local_submap_; }
