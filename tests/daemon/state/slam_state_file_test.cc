@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/localisation/localiser.h"
 #include "daemon/state/slam_state_codec.h"
 #include "tests/core/slam/synthetic_slam_state.h"
 
@@ -59,6 +60,29 @@ TEST(SlamStateFile, BadFilesAreRefusedWithTheirNameAndTheStateIsUntouched) {
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
   EXPECT_FALSE(SaveSlamStateFile(dir / "no" / "such" / "dir.wsdfstate", state, &error));
   EXPECT_EQ(EncodeSlamState(running), bytes);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SlamStateFile, LocalisingAgainstALoadedMapChangesNeitherTheMapNorTheFile) {
+  const std::filesystem::path dir = TempDir();
+  std::string error;
+  ASSERT_TRUE(SaveSlamStateFile(dir / "map.wsdfstate",
+                                testing::MakeSyntheticSlamState(FrontEndKind::kWsdfLm, 60), &error))
+      << error;
+  const std::string saved = ReadBytes(dir / "map.wsdfstate");
+  SlamState map;
+  ASSERT_TRUE(LoadSlamStateFile(dir / "map.wsdfstate", FrontEndOptions{}, &map, &error)) << error;
+  Localiser localiser(map, LocaliserOptions{});
+  localiser.set_pose(Pose2D());
+  const auto world = testing::SyntheticWorld::Room();
+  for (int i = 0; i < 30; ++i) {
+    LaserScan scan = world.Scan(testing::SyntheticLapPose(i), 360);
+    scan.stamp = SensorTimeFromSeconds(0.1 * i);
+    EXPECT_EQ(localiser.AddScan(scan, std::nullopt).status, LocalisationStatus::kTracking);
+  }
+  EXPECT_EQ(EncodeSlamState(localiser.map()), saved);
+  EXPECT_EQ(EncodeSlamState(map), saved);
+  EXPECT_EQ(ReadBytes(dir / "map.wsdfstate"), saved);
   std::filesystem::remove_all(dir);
 }
 

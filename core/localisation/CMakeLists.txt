@@ -1,0 +1,1 @@
+target_sources(wsdf_core PRIVATE localiser.cc nearby_submaps_candidate_source.cc scan_grid_score.cc)
