@@ -18,7 +18,9 @@
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/front_end_config.h"
 #include "daemon/map_writer.h"
+#include "daemon/state/slam_state_codec.h"
 #include "daemon/version/build_info.h"
+#include "tools/offline/localise_command.h"
 #include "tools/offline/offline_runner.h"
 #include "tools/offline/pcap_input.h"
 #include "tools/offline/progress_bar.h"
@@ -100,6 +102,7 @@ int main(int argc, char** argv) {
   std::string log_path, frontend = "wsdf-lm", config_path, trajectory_path, map_prefix, summary_json,
                         odometry_mode = "auto";
   bool no_odometry = false, print_poses = false, slam = false;
+  wsdf::LocaliseCommand localise;
   std::size_t max_scans = std::numeric_limits<std::size_t>::max();
   wsdf::PcapInputRequest pcap;
   auto* log_option = app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
@@ -118,11 +121,17 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--frontend", frontend, "front-end: wsdf-lm (the paper's) or hector-gn (baseline)")
       ->check(CLI::IsMember({"wsdf-lm", "hector-gn"}));
-  app.add_flag("--slam", slam, "run the whole SLAM system: submaps, loop closure, pose graph");
+  auto* slam_flag =
+      app.add_flag("--slam", slam, "run the whole SLAM system: submaps, loop closure, pose graph");
+  std::string save_state;
+  app.add_option("--save-state", save_state, "with --slam: save the map (submaps + pose graph) to this file")
+      ->needs(slam_flag);
+  wsdf::AddLocaliseOptions(app, slam_flag, &localise);
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
   app.add_option("--config", config_path, "YAML configuration (front_end section)")->check(CLI::ExistingFile);
   app.add_option("--trajectory", trajectory_path, "output trajectory, TUM format")->required();
-  app.add_option("--map", map_prefix, "output map prefix: PREFIX.pgm, PREFIX.yaml, PREFIX.png")->required();
+  app.add_option("--map", map_prefix,
+                 "output map prefix: PREFIX.pgm, PREFIX.yaml, PREFIX.png (required, except with --localise)");
   app.add_option("--odometry-source", odometry_mode, "auto, laser (FLASER triple), odom (ODOM lines) or none")
       ->check(CLI::IsMember({"auto", "laser", "odom", "none"}));
   app.add_option("--max-scans", max_scans, "process at most this many scans");
@@ -131,6 +140,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (log_path.empty() && !pcap.enabled()) {
     std::fprintf(stderr, "wsdf-offline: give a CARMEN LOG or --pcap CAPTURE\n");
+    return 2;
+  }
+  if (localise.enabled() != map_prefix.empty()) {
+    std::fprintf(stderr, localise.enabled() ? "wsdf-offline: --localise writes no map: leave out --map\n"
+                                            : "wsdf-offline: --map is required\n");
     return 2;
   }
 
@@ -161,8 +175,10 @@ int main(int argc, char** argv) {
   wsdf::OutputSet outputs;
   std::string error;
   std::vector<std::string> output_paths{trajectory_path};
-  for (const std::string& name : wsdf::MapFileNames(map_prefix)) output_paths.push_back(name);
+  if (!localise.enabled())
+    for (const std::string& name : wsdf::MapFileNames(map_prefix)) output_paths.push_back(name);
   if (!summary_json.empty()) output_paths.push_back(summary_json);
+  if (!save_state.empty()) output_paths.push_back(save_state);
   for (const std::string& path : output_paths) {
     if (!outputs.Add(path, &error)) {
       std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
@@ -185,6 +201,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (localise.enabled()) {
+    return wsdf::RunLocaliseCommand(localise, log, options, max_scans, trajectory_path, summary_json,
+                                    &outputs);
+  }
   const auto on_scan =
       [&, progress = std::make_shared<wsdf::ProgressBar>(stderr, std::min(log.scans.size(), max_scans))](
           std::size_t done, std::size_t, const wsdf::FrontEndResult& result) {
@@ -198,8 +218,9 @@ int main(int argc, char** argv) {
   slam_options.front_end = options;
   wsdf::OfflineRunner runner(options, max_scans);
   wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans);
+  wsdf::SlamState state;
   if (slam)
-    slam_runner.Run(log, on_scan);
+    slam_runner.Run(log, on_scan, save_state.empty() ? nullptr : &state);
   else
     runner.Run(log, on_scan);
   const auto& trajectory = slam ? slam_runner.trajectory() : runner.trajectory();
@@ -215,6 +236,7 @@ int main(int argc, char** argv) {
   if (!outputs.Stage(trajectory_path, wsdf::FormatTumTrajectory(trajectory), &error) ||
       !wsdf::StageMapFiles(map, poses, map_prefix, &outputs, &error) ||
       (!summary_json.empty() && !outputs.Stage(summary_json, summary.dump(2) + "\n", &error)) ||
+      (!save_state.empty() && !outputs.Stage(save_state, wsdf::EncodeSlamState(state), &error)) ||
       !outputs.Commit(&error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 1;
@@ -222,5 +244,8 @@ int main(int argc, char** argv) {
   PrintSummary(report, kind, peak_rss_mib);
   if (slam) PrintSlamSummary(slam_runner, report);
   std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
+  if (!save_state.empty())
+    std::printf("saved state       %s (%zu submaps, %zu nodes)\n", save_state.c_str(), state.submaps.size(),
+                state.nodes.size());
   return 0;
 }

@@ -29,7 +29,7 @@ SlamOfflineRunner::SlamOfflineRunner(const SlamSystemOptions& options, std::size
 
 void SlamOfflineRunner::Run(
     const carmen::CarmenLog& log,
-    const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan) {
+    const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan, SlamState* state) {
   SlamSystem slam(options_);
   const std::size_t total = std::min(log.scans.size(), max_scans_);
   std::vector<double> latencies_ms;
@@ -60,6 +60,7 @@ void SlamOfflineRunner::Run(
   const auto finish_start = std::chrono::steady_clock::now();
   slam.Finish();
   slam_report_.back_end_wall_s += SecondsSince(finish_start);
+  if (state != nullptr) *state = slam.ExportState();
 
   const SlamBackEnd& back_end = slam.back_end();
   for (const ScanRecord& record : records) {

@@ -33,8 +33,10 @@ class SlamOfflineRunner {
  public:
   SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans);
 
+  /// Runs the log; when `state` is given, it receives the map (SlamSystem::ExportState()) at the end.
   void Run(const carmen::CarmenLog& log,
-           const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan);
+           const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan,
+           SlamState* state = nullptr);
 
   /// Every scan at its optimised pose: the pose of the last node at or before it, moved by the scan's
   /// front-end motion since that node.

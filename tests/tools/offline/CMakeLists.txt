@@ -9,3 +9,6 @@ wsdf_add_gtest(NAME offline_pcap_input_tests
   SOURCES pcap_input_test.cc
   LIBS wsdf_offline_runner wsdf_synth)
 target_compile_definitions(offline_pcap_input_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME OfflineCli.SaveLoadLocaliseAndBadStateFiles
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offline_state_cli_test.sh $<TARGET_FILE:wsdf-offline>
+                 ${PROJECT_SOURCE_DIR}/tests/data)

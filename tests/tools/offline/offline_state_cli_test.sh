@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Black-box test of wsdf-offline's saved state (issue 9): --slam --save-state writes a state file with the
+# other outputs; --load-state --localise tracks the same scans against it without changing the file; a
+# truncated, bit-flipped or other-version file is refused with exit 2, a message that says which, and no
+# output. Usage: offline_state_cli_test.sh WSDF_OFFLINE DATA_DIR
+set -euo pipefail
+offline=$1
+data=$2
+log=$data/carmen/mit-csail.clf
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+expect() {
+  local want=$1 message=$2 rc=0
+  shift 2
+  "$@" >/dev/null 2>"$tmp/err.txt" || rc=$?
+  [[ $rc -eq $want ]] || fail "exit $rc, want $want: $* ($(cat "$tmp/err.txt"))"
+  grep -qE -- "$message" "$tmp/err.txt" || fail "stderr of '$*' lacks /$message/: $(cat "$tmp/err.txt")"
+}
+nothing_in() { [[ -z $(ls -A "$1") ]] || fail "left behind in $1: $(ls -A "$1")"; }
+
+"$offline" "$log" --slam --max-scans 200 --trajectory "$tmp/slam.tum" --map "$tmp/m" \
+  --save-state "$tmp/map.wsdfstate" >"$tmp/out.txt"
+[[ -s $tmp/map.wsdfstate ]] || fail "no state file"
+grep -q "saved state" "$tmp/out.txt" || fail "no 'saved state' line"
+[[ $(head -c 8 "$tmp/map.wsdfstate") == WSDFSTAT ]] || fail "no magic"
+cp "$tmp/map.wsdfstate" "$tmp/copy.wsdfstate"
+
+"$offline" "$log" --load-state "$tmp/map.wsdfstate" --localise --initial-pose-from-map --max-scans 200 \
+  --trajectory "$tmp/loc.tum" --summary-json "$tmp/loc.json" >"$tmp/out.txt"
+[[ $(grep -vc '^#' "$tmp/loc.tum") -eq 200 ]] || fail "expected 200 localised poses"
+grep -q '"lost_episodes": 0' "$tmp/loc.json" || fail "lost on its own map: $(cat "$tmp/loc.json")"
+cmp -s "$tmp/map.wsdfstate" "$tmp/copy.wsdfstate" || fail "localisation changed the state file"
+
+mkdir "$tmp/run"
+size=$(stat -c %s "$tmp/map.wsdfstate")
+head -c $((size - 10)) "$tmp/map.wsdfstate" >"$tmp/cut.wsdfstate"
+expect 2 "cut\.wsdfstate: truncated" "$offline" "$log" --load-state "$tmp/cut.wsdfstate" --localise \
+  --trajectory "$tmp/run/x.tum"
+nothing_in "$tmp/run"
+cp "$tmp/map.wsdfstate" "$tmp/flip.wsdfstate"
+printf '\xff' | dd of="$tmp/flip.wsdfstate" bs=1 seek=$((size / 2)) conv=notrunc status=none
+expect 2 "flip\.wsdfstate: checksum mismatch" "$offline" "$log" --load-state "$tmp/flip.wsdfstate" --localise \
+  --trajectory "$tmp/run/x.tum"
+nothing_in "$tmp/run"
+cp "$tmp/map.wsdfstate" "$tmp/v2.wsdfstate"
+printf '\x02' | dd of="$tmp/v2.wsdfstate" bs=1 seek=8 conv=notrunc status=none
+expect 2 "v2\.wsdfstate: unsupported format version 2" "$offline" "$log" --load-state "$tmp/v2.wsdfstate" \
+  --localise --trajectory "$tmp/run/x.tum"
+nothing_in "$tmp/run"
+
+# --localise writes no map, and --save-state needs --slam.
+expect 2 "--localise writes no map" "$offline" "$log" --load-state "$tmp/map.wsdfstate" --localise \
+  --trajectory "$tmp/run/x.tum" --map "$tmp/run/m"
+expect 107 "--save-state requires --slam" "$offline" "$log" --save-state "$tmp/run/s.wsdfstate" \
+  --trajectory "$tmp/run/x.tum" --map "$tmp/run/m"
+nothing_in "$tmp/run"
+echo "offline state CLI: all good"
