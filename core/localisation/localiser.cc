@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -55,9 +56,17 @@ Localiser::Localiser(SlamState map, const LocaliserOptions& options,
     candidates_ = std::make_unique<NearbySubmapsCandidateSource>(options.relocalisation_search_distance_m,
                                                                  options.relocalisation_candidates_per_scan);
   }
-  for (const SlamStateSubmap& submap : map_.submaps) {
-    grids_.push_back(ProbabilityGrid::FromOccupancyGrid(submap.submap->grid()));
-    centres_.push_back(SubmapCentreGlobal(submap));
+  built_from_.resize(map_.submaps.size());
+  for (const PoseGraphConstraint& c : map_.constraints) {
+    if (c.kind != ConstraintKind::kIntraSubmap) continue;
+    const auto submap = static_cast<std::size_t>(c.submap.value);
+    const auto node = static_cast<std::size_t>(c.to_scan.value);
+    if (submap < built_from_.size() && node < map_.nodes.size())
+      built_from_[submap].push_back(map_.nodes[node].T_global_base.translation());
+  }
+  for (std::size_t i = 0; i < map_.submaps.size(); ++i) {
+    grids_.push_back(ProbabilityGrid::FromOccupancyGrid(map_.submaps[i].submap->grid()));
+    if (built_from_[i].empty()) built_from_[i].push_back(SubmapCentreGlobal(map_.submaps[i]));
   }
 }
 
@@ -101,9 +110,13 @@ Localiser::Match Localiser::MatchInSubmap(std::size_t index, std::span<const Eig
 
 Localiser::Match Localiser::Track(std::span<const Eigen::Vector2d> points_sensor,
                                   const Pose2D& predicted) const {
-  std::vector<std::pair<double, std::size_t>> nearest;
-  for (std::size_t i = 0; i < centres_.size(); ++i)
-    nearest.emplace_back((centres_[i] - predicted.translation()).norm(), i);
+  std::vector<std::pair<double, std::size_t>> nearest;  // (squared distance to the nearest node, submap)
+  for (std::size_t i = 0; i < built_from_.size(); ++i) {
+    double best_m2 = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& position : built_from_[i])
+      best_m2 = std::min(best_m2, (position - predicted.translation()).squaredNorm());
+    nearest.emplace_back(best_m2, i);
+  }
   const auto count = std::min(nearest.size(), static_cast<std::size_t>(options_.submaps_per_scan));
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(count), nearest.end());
   Match best;

@@ -26,7 +26,7 @@ std::string_view ToString(LocalisationStatus status);
 
 struct LocaliserOptions {
   /// Tracking: each scan is matched (with the front-end's own matcher, LM or GN) against this many frozen
-  /// submaps nearest the predicted pose; the best score wins.
+  /// submaps, those with a node nearest the predicted pose; the best score wins.
   int submaps_per_scan = 2;
   /// A match is good when its score (ScanGridScore, mean probability of the points' cells) reaches this.
   double min_score = 0.35;
@@ -114,8 +114,10 @@ class Localiser {
   SlamState map_;
   LocaliserOptions options_;
   std::unique_ptr<RelocalisationCandidateSource> candidates_;
-  std::vector<ProbabilityGrid> grids_;    // by submap index
-  std::vector<Eigen::Vector2d> centres_;  // global, by submap index
+  std::vector<ProbabilityGrid> grids_;  // by submap index
+  /// Where each submap was built from: the global positions of the nodes inserted into it (its grid's centre
+  /// when the state has none), by submap index. Tracking matches against the submaps built nearest the robot.
+  std::vector<std::vector<Eigen::Vector2d>> built_from_;
   LocalisationStatus status_ = LocalisationStatus::kUninitialised;
   bool has_pose_ = false;  // a plain flag and pose, not std::optional<Pose2D> (GCC 12 -O3 false positives)
   Pose2D T_global_base_;
