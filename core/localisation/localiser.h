@@ -29,7 +29,7 @@ struct LocaliserOptions {
   /// submaps, those with a node nearest the predicted pose; the best score wins.
   int submaps_per_scan = 2;
   /// A match is good when its score (ScanGridScore, mean probability of the points' cells) reaches this.
-  double min_score = 0.35;
+  double min_score = 0.5;
   /// ... and it moves the pose no farther than this from the prediction.
   double max_correction_m = 1.0;
   double max_correction_rad = 0.6;
