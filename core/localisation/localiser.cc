@@ -41,6 +41,7 @@ std::string LocaliserOptions::Validate() const {
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0))
     return "localisation.max_correction_m/rad must be > 0";
   if (lost_after_scans < 1) return "localisation.lost_after_scans must be >= 1";
+  if (confirm_scans < 0) return "localisation.confirm_scans must be >= 0";
   if (relocalisation_candidates_per_scan < 1)
     return "localisation.relocalisation_candidates_per_scan must be >= 1";
   if (!(relocalisation_search_distance_m >= 0.0))
@@ -77,6 +78,7 @@ void Localiser::set_pose(const Pose2D& T_global_base) {
   last_good_T_global_base_ = T_global_base;
   has_odometry_ = false;  // the next odometry reading starts a new increment
   bad_scans_ = 0;
+  confirming_ = 0;
   status_ = LocalisationStatus::kTracking;
 }
 
@@ -154,6 +156,15 @@ Localiser::Match Localiser::Relocalise(std::span<const Eigen::Vector2d> points_s
   return best;
 }
 
+void Localiser::Accept(const Match& match) {
+  has_pose_ = true;
+  T_global_base_ = match.T_global_base;
+  has_good_pose_ = true;
+  last_good_T_global_base_ = match.T_global_base;
+  bad_scans_ = 0;
+  status_ = LocalisationStatus::kTracking;
+}
+
 LocalisationResult Localiser::AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base) {
   ++stats_.scans;
   const FilteredScan filtered = FilterScan(scan, map_.front_end.scan_filter);
@@ -165,22 +176,35 @@ LocalisationResult Localiser::AddScan(const LaserScan& scan, const std::optional
     T_global_base_ = predicted;  // dead reckoning unless a match corrects it
     match = Track(filtered.points_sensor, predicted);
   }
-  if (!match.good && status_ != LocalisationStatus::kTracking && !map_.submaps.empty()) {
-    match = Relocalise(filtered.points_sensor);
-    result.relocalised = match.good;
-    if (match.good) ++stats_.relocalisations;
-  }
-  if (match.good) {
-    has_pose_ = true;
+  if (status_ == LocalisationStatus::kTracking) {
+    if (match.good) {
+      Accept(match);
+      ++stats_.tracked;
+    } else if (++bad_scans_ >= options_.lost_after_scans) {
+      status_ = LocalisationStatus::kLost;
+      ++stats_.lost_episodes;
+    }
+  } else if (match.good) {  // lost: a relocalised (or the dead-reckoned) pose that matches
     T_global_base_ = match.T_global_base;
-    has_good_pose_ = true;
-    last_good_T_global_base_ = match.T_global_base;
-    bad_scans_ = 0;
-    status_ = LocalisationStatus::kTracking;
-    ++stats_.tracked;
-  } else if (status_ == LocalisationStatus::kTracking && ++bad_scans_ >= options_.lost_after_scans) {
-    status_ = LocalisationStatus::kLost;
-    ++stats_.lost_episodes;
+    if (confirming_ == 0) confirming_ = std::max(1, options_.confirm_scans);
+    if (--confirming_ == 0) {
+      Accept(match);
+      ++stats_.relocalisations;
+    }
+  } else if (!map_.submaps.empty()) {
+    if (confirming_ > 0) ++stats_.relocalisations_dropped;  // it stopped matching: a false one
+    confirming_ = 0;
+    match = Relocalise(filtered.points_sensor);
+    if (match.good) {
+      result.relocalised = true;
+      has_pose_ = true;
+      T_global_base_ = match.T_global_base;
+      confirming_ = options_.confirm_scans;
+      if (confirming_ == 0) {
+        Accept(match);
+        ++stats_.relocalisations;
+      }
+    }
   }
   if (T_odom_base.has_value()) {
     has_odometry_ = true;

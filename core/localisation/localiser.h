@@ -41,6 +41,9 @@ struct LocaliserOptions {
   /// score reaches `min_score`.
   BranchAndBoundOptions relocalisation = DefaultRelocalisationOptions();
   std::size_t relocalisation_candidates_per_scan = 3;
+  /// A relocalised pose is trusted (kTracking) only once this many following scans have matched from it;
+  /// one that fails before is dropped as a false relocalisation (0: trust it at once).
+  int confirm_scans = 3;
   /// The default candidate source's radius around the last good pose.
   double relocalisation_search_distance_m = 25.0;
   /// Predict with odometry increments when they are given (else: the last pose).
@@ -57,7 +60,7 @@ struct LocalisationResult {
   Pose2D T_global_base;      ///< Meaningless while kUninitialised.
   double score = 0.0;        ///< Of the best match (0 when none was usable).
   int submap_id = -1;        ///< The submap the scan matched best (-1: none).
-  bool relocalised = false;  ///< This scan was found by a relocalisation search.
+  bool relocalised = false;  ///< A relocalisation search proposed this scan's pose (to be confirmed).
 };
 
 struct LocaliserStats {
@@ -65,7 +68,8 @@ struct LocaliserStats {
   std::size_t tracked = 0;                  ///< Scans that matched the map.
   std::size_t lost_episodes = 0;            ///< Transitions into kLost.
   std::size_t relocalisation_searches = 0;  ///< Branch-and-bound searches run.
-  std::size_t relocalisations = 0;          ///< ... that found the robot.
+  std::size_t relocalisations = 0;          ///< ... whose pose was confirmed by the following scans.
+  std::size_t relocalisations_dropped = 0;  ///< ... that stopped matching before they were confirmed.
 };
 
 /// Localisation-only mode: tracks the robot against the frozen submaps of a loaded map (SlamState) without
@@ -110,6 +114,7 @@ class Localiser {
   Match MatchInSubmap(std::size_t index, std::span<const Eigen::Vector2d> points_sensor,
                       const Pose2D& initial_T_global_base) const;
   Match Relocalise(std::span<const Eigen::Vector2d> points_sensor);
+  void Accept(const Match& match);
 
   SlamState map_;
   LocaliserOptions options_;
@@ -126,6 +131,7 @@ class Localiser {
   bool has_odometry_ = false;
   Pose2D last_T_odom_base_;
   int bad_scans_ = 0;
+  int confirming_ = 0;  // scans still to match before a relocalised pose is trusted
   LocaliserStats stats_;
 };
 

@@ -86,6 +86,7 @@ nlohmann::json LocalisationOfflineRunner::SummaryJson() const {
           {"lost_episodes", s.lost_episodes},
           {"relocalisation_searches", s.relocalisation_searches},
           {"relocalisations", s.relocalisations},
+          {"relocalisations_dropped", s.relocalisations_dropped},
           {"scans_to_lost_after_kidnap", scans_to_lost_},
           {"scans_to_recover_after_kidnap", scans_to_recover_},
           {"data_duration_s", data_duration_s_},

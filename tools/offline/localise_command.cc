@@ -95,8 +95,10 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
   std::printf("state             %s: %ju bytes, %zu submaps, %zu nodes, loaded in %.3f s\n",
               command.load_state.c_str(), state_bytes, map.submaps.size(), map.nodes.size(), load_s);
   std::printf(
-      "localisation      %zu scans, %zu tracked, %zu lost episodes, %zu relocalisations (%zu searches)\n",
-      s.scans, s.tracked, s.lost_episodes, s.relocalisations, s.relocalisation_searches);
+      "localisation      %zu scans, %zu tracked, %zu lost episodes, %zu relocalisations (%zu dropped, %zu "
+      "searches)\n",
+      s.scans, s.tracked, s.lost_episodes, s.relocalisations, s.relocalisations_dropped,
+      s.relocalisation_searches);
   for (std::size_t p = 0; p < runner.passes().size(); ++p) {
     const LocalisationPassReport& pass = runner.passes()[p];
     std::printf("pass %-3zu          %.3f s wall (real-time factor %.1fx), %zu tracked, peak RSS %.1f MiB\n",

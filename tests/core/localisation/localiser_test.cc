@@ -112,7 +112,7 @@ TEST_P(LocaliserTest, FindsItselfWithoutAnInitialPose) {
     const LocalisationResult result = localiser.AddScan(ScanAt(20 + k, &rng), std::nullopt);
     if (result.status == LocalisationStatus::kTracking) {
       found_at = k;
-      EXPECT_TRUE(result.relocalised);
+      EXPECT_GE(k, LocaliserOptions{}.confirm_scans);  // proposed, then confirmed by the following scans
       EXPECT_LT((result.T_global_base.translation() - TruthInMap(20 + k).translation()).norm(), 0.1);
     } else {
       EXPECT_EQ(result.status, LocalisationStatus::kUninitialised);
