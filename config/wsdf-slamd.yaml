@@ -75,6 +75,18 @@ pose_server:                     # daemon/server (docs/PROTOCOL.md)
   max_client_buffer_bytes: 262144
   max_subscribe_rate_hz: 100.0
 
+live_view:                       # daemon/live_view: Foxglove WebSocket + the map page (docs/PROTOCOL.md, "Live view")
+  enabled: false                 # on: open http://127.0.0.1:8765/ or Foxglove "ws://127.0.0.1:8765"
+  bind_address: 127.0.0.1        # loopback; another address only when set here (no authentication)
+  port: 8765                     # HTTP page and WebSocket on the same port
+  max_clients: 16                # more are refused (connection closed)
+  max_client_queue_bytes: 1048576  # control messages queued per client; over it the client is dropped
+  map_period_s: 1.0              # the map (foxglove.Grid) at most this often, when it changed
+  map_resolution_m: 0.1          # live map cell size (a hit count picture, not the saved map)
+  map_max_cells: 2000            # cells per side around the first pose (200 m at 0.1 m)
+  max_trajectory_poses: 5000     # trajectory channel; past it every second pose is dropped
+  status_period_s: 1.0           # the /status channel
+
 runtime:
   sensor_queue_capacity: 2048    # LiDAR + CAN events to the front-end (~1.5 s at 1x); full: oldest dropped
   back_end_queue_capacity: 256   # scans to the back-end; full: oldest dropped (counted)

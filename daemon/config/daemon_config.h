@@ -7,6 +7,7 @@
 #include "core/front_end.h"
 #include "daemon/config/can_config.h"
 #include "daemon/runtime/sensor_to_scan_options.h"
+#include "daemon/live_view/live_view_options.h"
 #include "daemon/server/pose_server_options.h"
 #include "drivers/robosense/robosense_driver.h"
 #include "drivers/robosense/udp_packet_source.h"
@@ -80,6 +81,7 @@ struct DaemonConfig {
   CanInputConfig can;
   FrontEndOptions front_end;
   daemon::PoseServerOptions pose_server;
+  daemon::LiveViewOptions live_view;
   RuntimeConfig runtime;
 };
 

@@ -10,6 +10,7 @@
 
 #include "daemon/config/can_config_loader.h"
 #include "daemon/front_end_config.h"
+#include "daemon/live_view/live_view_options_loader.h"
 #include "daemon/server/pose_server_options_loader.h"
 #include "daemon/yaml_fields.h"
 
@@ -238,11 +239,14 @@ std::optional<DaemonConfig> ParseDaemonConfig(std::string_view yaml_text,
   ReadRuntime(top.Child("runtime"), &config.runtime);
   YamlFields front_end = top.Child("front_end");  // Marks the key as known; read by its own reader below.
   YamlFields pose_server = top.Child("pose_server");
+  YamlFields live_view = top.Child("live_view");
   top.Finish();
   if (root.IsMap()) {
     for (std::string& e : ReadFrontEndOptions(root["front_end"], &config.front_end)) errors->push_back(e);
     for (std::string& e :
          daemon::LoadPoseServerOptions(root["pose_server"], "pose_server", &config.pose_server))
+      errors->push_back(e);
+    for (std::string& e : daemon::LoadLiveViewOptions(root["live_view"], "live_view", &config.live_view))
       errors->push_back(e);
   }
   if (config.front_end.T_base_sensor.translation().norm() > 0.0 ||
@@ -292,6 +296,8 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
   out << "pose_server: {unix_socket_path: " << c.pose_server.unix_socket_path
       << ", tcp_enabled: " << c.pose_server.tcp_enabled << ", tcp: " << c.pose_server.tcp_bind_address << ":"
       << c.pose_server.tcp_port << ", max_clients: " << c.pose_server.max_clients << "}\n";
+  out << "live_view: {enabled: " << c.live_view.enabled << ", address: " << c.live_view.bind_address << ":"
+      << c.live_view.port << ", max_clients: " << c.live_view.max_clients << "}\n";
   out << "runtime: {front_end_priority: " << c.runtime.front_end_priority
       << ", lock_memory: " << c.runtime.lock_memory
       << ", sensor_queue_capacity: " << c.runtime.sensor_queue_capacity

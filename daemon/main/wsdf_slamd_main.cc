@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "daemon/config/daemon_config_loader.h"
+#include "daemon/live_view/live_view_page.h"
+#include "daemon/live_view/live_view_server.h"
 #include "daemon/runtime/daemon_logging.h"
 #include "daemon/runtime/pipeline.h"
 #include "daemon/runtime/supervisor.h"
@@ -42,15 +44,35 @@ int main(int argc, char** argv) {
   wsdf::runtime::Pipeline pipeline(*config, logger);
   const auto server = wsdf::daemon::PoseServer::Create(pipeline.io(), config->pose_server, &pipeline);
   pipeline.SetPoseListener([server](const wsdf::daemon::PoseMessage& pose) { server->PublishPose(pose); });
-  pipeline.SetStopHook([server] { server->Stop(); });
   pipeline.AddStatusSection("pose_server", [server] { return server->CountersJson(); });
   if (const std::string error = server->Start(); !error.empty()) {
     logger->critical("cannot start the pose server: {}", error);
     return 1;
   }
+  std::shared_ptr<wsdf::daemon::LiveViewServer> live_view;
+  if (config->live_view.enabled) {
+    live_view = wsdf::daemon::LiveViewServer::Create(pipeline.io(), config->live_view, &pipeline,
+                                                     wsdf::daemon::LiveViewPageHtml());
+    if (const std::string error = live_view->Start(); !error.empty()) {
+      logger->critical("cannot start the live view: {}", error);
+      server->Stop();
+      return 1;
+    }
+    pipeline.SetScanObserver([live_view](const wsdf::runtime::ScanObservation& scan) {
+      live_view->Publish(scan.pose, scan.scan_base, scan.inserted);
+    });
+    pipeline.AddStatusSection("live_view", [live_view] { return live_view->CountersJson(); });
+    logger->info("live view: http://{}:{}/ (Foxglove WebSocket on the same port)",
+                 config->live_view.bind_address, live_view->port());
+  }
+  pipeline.SetStopHook([server, live_view] {
+    server->Stop();
+    if (live_view) live_view->Stop();
+  });
   if (const std::string error = pipeline.Start(); !error.empty()) {
     logger->critical("cannot start: {}", error);
     server->Stop();
+    if (live_view) live_view->Stop();
     return 1;
   }
   logger->info("pose server: unix {} tcp {}:{}", config->pose_server.unix_socket_path,

@@ -200,6 +200,11 @@ void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point co
   latency_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - completed_at).count());
   scans_.fetch_add(1, std::memory_order_relaxed);
   last_scan_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+  if (scan_observer_) {
+    if (const std::optional<daemon::PoseMessage> pose = LatestPose()) {
+      scan_observer_(ScanObservation{*pose, scan.scan, result->inserted});
+    }
+  }
   BackEndScan item;
   item.stamp = scan.scan.stamp;
   item.T_map_base = result->T_map_base;

@@ -27,6 +27,7 @@
 #include "daemon/runtime/can_input.h"
 #include "daemon/runtime/latency_recorder.h"
 #include "daemon/runtime/rate_limited_logger.h"
+#include "daemon/runtime/scan_observation.h"
 #include "daemon/runtime/sensor_event.h"
 #include "daemon/runtime/sensor_to_scan.h"
 #include "daemon/runtime/time_ordering_stage.h"
@@ -63,6 +64,9 @@ class Pipeline : public daemon::DaemonService {
   boost::asio::io_context& io() { return io_; }
   /// Called on the front-end thread with every published pose (e.g. PoseServer::Publish). Before Start().
   void SetPoseListener(PoseListener listener) { pose_listener_ = std::move(listener); }
+  /// Called on the front-end thread with every published pose and its scan (e.g. the live view). Before
+  /// Start().
+  void SetScanObserver(ScanObserver observer) { scan_observer_ = std::move(observer); }
   /// Called by Stop() after the final save, before the io_context stops (e.g. PoseServer::Stop). Before
   /// Start().
   void SetStopHook(std::function<void()> hook) { stop_hook_ = std::move(hook); }
@@ -117,6 +121,7 @@ class Pipeline : public daemon::DaemonService {
   BoundedQueue<SensorEvent> sensor_queue_;
   BackEndWorker back_end_;
   PoseListener pose_listener_;
+  ScanObserver scan_observer_;
   std::function<void()> stop_hook_;
   std::vector<std::pair<std::string, std::function<nlohmann::json()>>> status_sections_;
   std::thread io_thread_;
