@@ -11,6 +11,7 @@ packages=(
   clang libclang-rt-14-dev clang-format
   can-utils iproute2 python3 socat
   dpkg-dev file
+  nodejs npm chromium chromium-driver python3-selenium  # live-view tests (tests/tools/live_view)
 )
 
 missing=()

@@ -43,6 +43,17 @@ def node_ready():
     return None
 
 
+def import_selenium():
+    """Debian's python3-selenium lives in /usr/lib/python3/dist-packages, which another python3 on PATH (pyenv,
+    a venv) does not search: add it when the interpreter is Debian's version."""
+    try:
+        import selenium  # noqa: F401
+    except ImportError:
+        debian = "/usr/lib/python3/dist-packages"
+        if os.path.isdir(os.path.join(debian, "selenium")):
+            sys.path.append(debian)
+
+
 def start_daemon(args, work, name="slamd"):
     daemon = hil.Daemon(args, work, name=name, extra="live_view: {enabled: true, port: 0}\n").start()
     deadline = time.time() + 10
@@ -111,7 +122,9 @@ def scenario_foxglove(args, work):
 
 def scenario_page(args, work):
     try:
+        import_selenium()
         from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
         from selenium.webdriver.common.action_chains import ActionChains
         from selenium.webdriver.common.by import By
         from selenium.webdriver.support.ui import WebDriverWait
@@ -132,7 +145,7 @@ def scenario_page(args, work):
         for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
                      "--window-size=1200,800", "--user-data-dir=" + os.path.join(work, "chromium")):
             options.add_argument(flag)
-        browser = webdriver.Chrome(service=webdriver.ChromeService(executable_path=driver_path), options=options)
+        browser = webdriver.Chrome(service=Service(executable_path=driver_path), options=options)
         browser.get("http://127.0.0.1:%d/" % daemon.live_port)
         wait = WebDriverWait(browser, 60, poll_frequency=0.2)
         text = lambda element_id: browser.find_element(By.ID, element_id).text  # noqa: E731
@@ -140,6 +153,8 @@ def scenario_page(args, work):
         wait.until(lambda _: text("mapinfo") != "-" and text("state") != "-")
         print("page: %s poses, state %s, score %s, map %s, cpu %s" % (text("posecount"), text("state"), text("score"),
                                                                     text("mapinfo"), text("cpu")))
+        os.makedirs(args.artefacts, exist_ok=True)
+        browser.save_screenshot(os.path.join(args.artefacts, "live_view_page_tracking.png"))
         browser.find_element(By.ID, "relocalise").click()
         # The daemon's answer, whichever it is (it refuses while no saved map is loaded).
         wait.until(lambda _: text("result").startswith("relocalise: ok") or
@@ -152,7 +167,6 @@ def scenario_page(args, work):
         print("page: " + text("result"))
         poses_before = int(text("posecount"))
         wait.until(lambda _: int(text("posecount")) > poses_before)  # Still updating after set_pose.
-        os.makedirs(args.artefacts, exist_ok=True)
         shot = os.path.join(args.artefacts, "live_view_page.png")
         browser.save_screenshot(shot)
         print("page: screenshot " + shot)
@@ -174,6 +188,7 @@ def measure_run(args, work, name, pcap, candump, clients):
     try:
         url = "ws://127.0.0.1:%d" % daemon.live_port
         if clients == "view":
+            import_selenium()
             from selenium import webdriver
             options = webdriver.ChromeOptions()
             for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + os.path.join(work, name)):
