@@ -6,6 +6,7 @@
 //
 // Usage: node foxglove_client.js --url ws://127.0.0.1:PORT [--pose-socket PATH] [--seconds S] [--min-poses N]
 //          [--slow-clients K] [--no-services] [--json OUT]
+//        node foxglove_client.js --socket-only --pose-socket PATH [--seconds S] [--json OUT]  (baseline)
 // Exit 0 = pass, 1 = fail. Prints one JSON summary line starting with "SUMMARY ".
 "use strict";
 const assert = require("assert");
@@ -18,7 +19,8 @@ const { FoxgloveClient } = require("@foxglove/ws-protocol");
 const foxgloveSchemas = require("@foxglove/schemas/jsonschema");
 
 function parseArgs(argv) {
-  const args = { url: "", poseSocket: "", seconds: 30, minPoses: 20, slowClients: 0, services: true, json: "" };
+  const args = { url: "", poseSocket: "", seconds: 30, minPoses: 20, slowClients: 0, services: true, json: "",
+                 socketOnly: false };
   for (let i = 2; i < argv.length; ++i) {
     const key = argv[i];
     const value = () => argv[++i];
@@ -28,10 +30,11 @@ function parseArgs(argv) {
     else if (key === "--min-poses") args.minPoses = Number(value());
     else if (key === "--slow-clients") args.slowClients = Number(value());
     else if (key === "--no-services") args.services = false;
+    else if (key === "--socket-only") args.socketOnly = true;
     else if (key === "--json") args.json = value();
     else throw new Error("unknown argument " + key);
   }
-  if (!args.url) throw new Error("--url is required");
+  if (!args.url && !args.socketOnly) throw new Error("--url is required");
   return args;
 }
 
@@ -70,7 +73,9 @@ function poseSocketClient(path, onPose) {
       const line = buffer.slice(0, newline);
       buffer = buffer.slice(newline + 1);
       const message = JSON.parse(line);
-      if (message.class === "POSE") onPose(message, nowMs());
+      // The stamp as text: ns since 1970 do not fit a double exactly.
+      const stamp = /"sensor_stamp_ns":(\d+)/.exec(line);
+      if (message.class === "POSE" && stamp) onPose(message, stamp[1], nowMs());
     }
   });
   socket.on("connect", () => socket.write(JSON.stringify({ request: "subscribe", rate_hz: 0 }) + "\n"));
@@ -92,8 +97,21 @@ function slowClient(url) {
   return ws;
 }
 
+/// Only the pose-socket latency (no live-view client at all), for the baseline of the measurements.
+async function socketOnly(args) {
+  const latency = [];
+  const socket = poseSocketClient(args.poseSocket, (pose, stamp, arrival) => latency.push(arrival - pose.host_stamp_ns / 1e6));
+  await new Promise((r) => setTimeout(r, args.seconds * 1000));
+  socket.destroy();
+  const summary = { socket_latency_ms: summarise(latency), foxglove_minus_socket_ms: summarise([]), failures: [] };
+  console.log("SUMMARY " + JSON.stringify(summary));
+  if (args.json) fs.writeFileSync(args.json, JSON.stringify(summary, null, 1));
+  process.exit(0);
+}
+
 async function main() {
   const args = parseArgs(process.argv);
+  if (args.socketOnly) return socketOnly(args);
   const failures = [];
   const check = (condition, message) => { if (!condition) failures.push(message); };
 
@@ -171,8 +189,8 @@ async function main() {
 
   let poseSocket = null;
   if (args.poseSocket) {
-    poseSocket = poseSocketClient(args.poseSocket, (pose, arrival) => {
-      sockArrival.set(String(pose.sensor_stamp_ns), arrival);
+    poseSocket = poseSocketClient(args.poseSocket, (pose, stamp, arrival) => {
+      sockArrival.set(stamp, arrival);
       socketLatency.push(arrival - pose.host_stamp_ns / 1e6);
     });
   }

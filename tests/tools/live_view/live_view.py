@@ -198,6 +198,8 @@ def measure_run(args, work, name, pcap, candump, clients):
         summary_path = os.path.join(work, name + ".json")
         node_args = ["--url", url, "--pose-socket", daemon.pose_socket, "--seconds", "75", "--no-services",
                      "--json", summary_path]
+        if clients == "none":  # No live-view client at all: the pose socket alone.
+            node_args = ["--socket-only", "--pose-socket", daemon.pose_socket, "--seconds", "75", "--json", summary_path]
         if clients == "slow":
             node_args += ["--slow-clients", "10"]
         node = subprocess.Popen(["node", os.path.join(HERE, "foxglove_client.js")] + node_args,
