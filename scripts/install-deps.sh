@@ -11,13 +11,16 @@ packages=(
   clang libclang-rt-14-dev clang-format
   can-utils iproute2 python3 socat
   dpkg-dev file
-  nodejs npm chromium chromium-driver python3-selenium  # live-view tests (tests/tools/live_view)
+  nodejs chromium chromium-driver python3-selenium  # live-view tests (tests/tools/live_view)
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm (for the live-view test clients): Debian's `npm` package, unless the installed nodejs already brings npm
+# (NodeSource's nodejs does, and conflicts with Debian's npm).
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 if ((${#missing[@]})); then
   echo "install-deps: installing ${missing[*]}" >&2
   sudo_cmd=()
