@@ -61,7 +61,13 @@ std::size_t SlamBackEnd::ProcessQueue() {
   for (SlamNode& node : queue) {
     AddToGraph(std::move(node));
     const std::size_t index = nodes_.size() - 1;
-    if (index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0) SearchLoopClosures(index);
+    if (index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0) {
+      if (search_enabled_) {
+        SearchLoopClosures(index);
+      } else {
+        ++stats_.searches_skipped;
+      }
+    }
     if (options_.release_node_points) std::vector<Eigen::Vector2d>().swap(nodes_[index].points_sensor);
     if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) Optimize();
   }

@@ -77,6 +77,7 @@ struct SlamBackEndStats {
   std::size_t loop_closures_accepted = 0;  ///< ... that reached the minimum score and refined well.
   std::size_t loop_closures_rejected = 0;
   std::size_t candidates_skipped = 0;  ///< Candidates beyond max_candidates_per_node.
+  std::size_t searches_skipped = 0;    ///< Nodes due a search while searching was off (a back-end behind).
   std::size_t optimizations = 0;
   int optimizer_iterations = 0;
   double optimizer_solve_time_s = 0.0;  ///< Sum of Ceres' own solve times.
@@ -102,6 +103,10 @@ class SlamBackEnd {
   std::size_t ProcessQueue();
   /// Processes what is queued and optimises once more.
   void Finish();
+  /// Turns the loop-closure search of the nodes processed next off (counted in searches_skipped) or back
+  /// on: a real-time caller that falls behind (a backlog, or a shutdown with nodes still queued) keeps the
+  /// graph and its optimisation and skips the expensive part. On by default.
+  void SetLoopClosureSearch(bool enabled) { search_enabled_ = enabled; }
 
   /// The correction for the front-end: local (front-end) frame to the optimised global frame.
   const Pose2D& T_global_local() const { return T_global_local_; }
@@ -150,6 +155,7 @@ class SlamBackEnd {
   std::vector<FinishedSubmap> finished_;
   Pose2D T_global_local_;
   std::size_t nodes_since_optimization_ = 0;
+  bool search_enabled_ = true;
   SlamBackEndStats stats_;
 };
 

@@ -90,6 +90,9 @@ void BackEndWorker::Consume(BackEndScan&& scan) {
         recent_scans_.pop_front();
     }
     slam_.AddNode(std::move(node));
+    // Behind (more than half the queue waiting) or shutting down: keep adding nodes and optimising, skip
+    // the loop-closure searches (counted) so that the queue drains and the final save stays bounded.
+    slam_.SetLoopClosureSearch(!scans_.closed() && 2 * scans_.size() <= options_.queue_capacity);
     slam_.ProcessQueue();
     last_node_ = index;
     {
@@ -127,6 +130,7 @@ void BackEndWorker::PublishCounters() {
   stats_.loop_closures_accepted.store(s.loop_closures_accepted, std::memory_order_relaxed);
   stats_.loop_closures_rejected.store(s.loop_closures_rejected, std::memory_order_relaxed);
   stats_.optimizations.store(s.optimizations, std::memory_order_relaxed);
+  stats_.searches_skipped.store(s.searches_skipped, std::memory_order_relaxed);
   stats_.optimization_s_total.store(s.optimizer_solve_time_s, std::memory_order_relaxed);
 }
 

@@ -58,8 +58,9 @@ struct BackEndStats {
   std::atomic<std::uint64_t> loop_closures_accepted{0};
   std::atomic<std::uint64_t> loop_closures_rejected{0};
   std::atomic<std::uint64_t> optimizations{0};
-  std::atomic<double> optimization_s_total{0.0};  ///< Ceres' solve time, summed.
-  std::atomic<double> work_ms_last{0.0};          ///< Wall time of the last node's back-end work.
+  std::atomic<std::uint64_t> searches_skipped{0};  ///< Loop-closure searches skipped while behind/stopping.
+  std::atomic<double> optimization_s_total{0.0};   ///< Ceres' solve time, summed.
+  std::atomic<double> work_ms_last{0.0};           ///< Wall time of the last node's back-end work.
   std::atomic<double> work_ms_max{0.0};
   std::atomic<bool> finished{false};  ///< The final optimisation ran (after Close()).
   std::atomic<std::uint64_t> maps_saved{0};

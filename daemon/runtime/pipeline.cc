@@ -564,6 +564,7 @@ nlohmann::json Pipeline::Status() const {
         {"accepted", be.loop_closures_accepted.load()},
         {"rejected", be.loop_closures_rejected.load()}}},
       {"optimizations", be.optimizations.load()},
+      {"loop_closure_searches_skipped", be.searches_skipped.load()},
       {"optimization_s_total", be.optimization_s_total.load()},
       {"work_ms_last", be.work_ms_last.load()},
       {"work_ms_max", be.work_ms_max.load()},

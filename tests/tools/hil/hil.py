@@ -70,7 +70,10 @@ class Daemon:
                 + can_section
                 + "pose_server: {unix_socket_path: %s, tcp_enabled: false}\n" % self.pose_socket
                 # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
-                + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0}\n"
+                # A back-end queue for N x replays: loop-closure searches come in bursts (a node up to ~230 ms)
+                # that the default 256 scans (6 s at 4x) did not absorb on the whole log (574 dropped).
+                + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0,"
+                " back_end_queue_capacity: 4096}\n"
                 + extra
             )
         self.log = open(os.path.join(work, name + ".log"), "w")
