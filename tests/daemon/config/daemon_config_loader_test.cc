@@ -51,6 +51,24 @@ TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(shipped->pose_server.tcp_port, defaults.pose_server.tcp_port);
   EXPECT_EQ(shipped->pose_server.max_clients, defaults.pose_server.max_clients);
   EXPECT_EQ(shipped->state.final_map_name, defaults.state.final_map_name);
+  EXPECT_EQ(shipped->live_view.enabled, defaults.live_view.enabled);
+  EXPECT_EQ(shipped->live_view.bind_address, defaults.live_view.bind_address);
+  EXPECT_EQ(shipped->live_view.port, defaults.live_view.port);
+  EXPECT_EQ(shipped->live_view.max_client_queue_bytes, defaults.live_view.max_client_queue_bytes);
+  EXPECT_EQ(shipped->live_view.map_period_s, defaults.live_view.map_period_s);
+  EXPECT_EQ(shipped->live_view.map_max_cells, defaults.live_view.map_max_cells);
+}
+
+TEST(DaemonConfigLoaderTest, TheLiveViewSectionIsReadStrictly) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> config =
+      ParseDaemonConfig("can: {enabled: false}\nlive_view: {enabled: true, port: 0}\n", kConfigDir, &errors);
+  ASSERT_TRUE(config) << Joined(errors);
+  EXPECT_TRUE(config->live_view.enabled);
+  EXPECT_EQ(config->live_view.port, 0);
+  EXPECT_FALSE(ParseDaemonConfig("can: {enabled: false}\nlive_view: {prot: 1}\n", kConfigDir, &errors));
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors.back().find("live_view.prot"), std::string::npos) << Joined(errors);
 }
 
 TEST(DaemonConfigLoaderTest, TheEffectiveConfigIsDescribed) {
