@@ -44,7 +44,7 @@ struct RuntimeConfig {
   /// frames dominate (~360/s for config/can/example.yaml): 2048 holds ~1.5 s of a 10 Hz RS-16 + CAN at 1x.
   int sensor_queue_capacity = 2048;
   /// Scans queued for the back-end; full: the oldest is dropped.
-  int back_end_queue_capacity = 256;
+  int back_end_queue_capacity = 4096;
   /// SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal scheduling.
   int front_end_priority = 50;
   /// mlockall(MCL_CURRENT | MCL_FUTURE) at start (when permitted).
