@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libceres-dev libboost-dev libspdlog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpcap-dev nlohmann-json3-dev libcli11-dev
-  libpng-dev zlib1g-dev libsystemd-dev
+  libpng-dev zlib1g-dev libsystemd-dev libopencv-dev
   clang libclang-rt-14-dev clang-format
   can-utils iproute2 python3 socat
   dpkg-dev file

@@ -1,0 +1,113 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/matching/branch_and_bound_scan_matcher.h"
+#include "core/matching/probability_grid.h"
+#include "core/pose2d.h"
+#include "core/relocalisation/bow_database.h"
+#include "core/relocalisation/submap_feature_extractor.h"
+#include "core/relocalisation/vocabulary.h"
+#include "core/submaps/submap.h"
+
+namespace wsdf {
+
+struct RelocaliserOptions {
+  SubmapFeatureOptions features;
+  /// Database candidates verified per query (the highest bag-of-words scores).
+  int top_k = 5;
+  /// Verification: branch-and-bound over the whole candidate submap at every rotation (MatchFullWindow; the
+  /// window fields are unused), then refinement with the submap's own matcher (LM on its WSDF or GN on its
+  /// occupancy grid, as the back-end refines loop closures).
+  BranchAndBoundOptions verification;
+  bool refine = true;
+  double max_refinement_correction_m = 0.3;
+  /// A verified match is accepted at this branch-and-bound score (mean probability) or above.
+  double accept_score = 0.6;
+  /// Two accepted matches at distinct poses (farther apart than these) whose scores differ by less than the
+  /// margin make the result ambiguous: the robot must move; no guess is returned.
+  double ambiguity_margin = 0.03;
+  double distinct_translation_m = 1.0;
+  double distinct_rotation_rad = 0.17453292519943295;  // 10°
+
+  std::string Validate() const;
+};
+
+enum class RelocalisationStatus { kAccepted, kAmbiguous, kNotFound };
+std::string_view ToString(RelocalisationStatus status);
+
+/// One verified database candidate.
+struct RelocalisationCandidate {
+  int submap_id = 0;
+  double bow_score = 0.0;    ///< L1 bag-of-words score (0 for brute force).
+  bool found = false;        ///< Branch and bound reached its min_score.
+  double match_score = 0.0;  ///< Branch-and-bound score at the pose.
+  Pose2D T_global_sensor;    ///< Refined pose (meaningful when found).
+  double verify_ms = 0.0;
+};
+
+struct RelocalisationDiagnostics {
+  std::size_t query_features = 0;
+  std::vector<RelocalisationCandidate> candidates;  ///< In database order (best bag-of-words score first).
+  double extract_ms = 0.0;                          ///< Features of the query map.
+  double bow_ms = 0.0;                              ///< Bag of words + database query.
+  double verify_ms = 0.0;                           ///< All branch-and-bound searches and refinements.
+  double total_ms = 0.0;
+};
+
+struct RelocalisationResult {
+  RelocalisationStatus status = RelocalisationStatus::kNotFound;
+  Pose2D T_global_sensor;  ///< Meaningful only when accepted.
+  int submap_id = -1;
+  double score = 0.0;  ///< Best match score.
+  /// In [0, 1]: best score × min(1, (best − best distinct other) / (4 · ambiguity_margin)); 0 if not found.
+  double confidence = 0.0;
+  RelocalisationDiagnostics diagnostics;
+};
+
+/// Relocalisation without a prior (the paper's bag-of-words place recognition): each finished submap of the
+/// map is rendered, its ORB features are turned into a tf-idf bag of words and stored in a BowDatabase. A
+/// query — a local map built from the last seconds of scans by a fresh front-end (QueryMapBuilder) — is
+/// looked up; the top-k submaps are verified by full-window branch and bound with the query's points and
+/// refined; the best accepted match wins unless another distinct pose scores within the margin (ambiguous).
+/// Pure computation. AddSubmap is not thread-safe; Relocalise is const.
+class Relocaliser {
+ public:
+  Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const RelocaliserOptions& options);
+  ~Relocaliser();
+  Relocaliser(const Relocaliser&) = delete;
+  Relocaliser& operator=(const Relocaliser&) = delete;
+
+  /// Adds a finished submap whose grid (local) frame sits at `T_global_grid`. Returns its feature count.
+  std::size_t AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid);
+
+  /// `query_map`: the local map for the features; `points_sensor`: points in the frame of the sensor whose
+  /// global pose is wanted (typically the local map's points seen from its last scan).
+  RelocalisationResult Relocalise(const ProbabilityGrid& query_map,
+                                  std::span<const Eigen::Vector2d> points_sensor) const;
+  /// Cartographer's way, for comparison: full-window branch and bound over every submap, same decision.
+  RelocalisationResult RelocaliseBruteForce(std::span<const Eigen::Vector2d> points_sensor) const;
+
+  std::size_t num_submaps() const { return entries_.size(); }
+  const RelocaliserOptions& options() const { return options_; }
+
+ private:
+  struct Entry;
+  RelocalisationCandidate Verify(const Entry& entry, double bow_score,
+                                 std::span<const Eigen::Vector2d> points_sensor) const;
+  void Decide(RelocalisationResult* result) const;
+
+  std::shared_ptr<const Vocabulary> vocabulary_;
+  RelocaliserOptions options_;
+  SubmapFeatureExtractor extractor_;
+  BowDatabase database_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // by database entry
+};
+
+}  // namespace wsdf

@@ -1,0 +1,139 @@
+#include "core/relocalisation/relocaliser.h"
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/relocalisation/query_map_builder.h"
+#include "core/relocalisation/relocalisation_consistency_check.h"
+#include "tests/core/relocalisation/relocalisation_test_world.h"
+
+namespace wsdf {
+namespace {
+
+constexpr double kSpacingM = 40.0;
+
+struct TestMap {
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  std::shared_ptr<const Vocabulary> vocabulary;
+};
+
+// One submap per room, the vocabulary trained on the same submaps (a closed world).
+TestMap BuildMap(const testing::SyntheticWorld& world, int rooms) {
+  TestMap map;
+  std::vector<std::vector<OrbDescriptor>> documents;
+  const SubmapFeatureExtractor extractor{SubmapFeatureOptions{}};
+  for (int r = 0; r < rooms; ++r) {
+    map.submaps.push_back(testing::SubmapFromScans(
+        world, r, testing::PosesInRoom(Eigen::Vector2d(r * kSpacingM + 4.0, 3.0), 8, 0.1 * r)));
+    documents.push_back(
+        extractor.Extract(ProbabilityGrid::FromOccupancyGrid(map.submaps.back()->grid())).descriptors);
+  }
+  VocabularyOptions options;
+  options.branching = 8;
+  options.depth = 3;
+  map.vocabulary = std::make_shared<Vocabulary>(Vocabulary::Train(documents, options));
+  return map;
+}
+
+QueryMap Query(const testing::SyntheticWorld& world, const Pose2D& start) {
+  QueryMapOptions options;
+  const QueryMapBuilder builder(options);
+  const auto scans = testing::QueryScans(world, start, 12);
+  return builder.Build(scans);
+}
+
+Pose2D LastPose(const Pose2D& start) { return start * Pose2D(0.08 * 11, 0.0, 0.02 * 11); }
+
+TEST(SubmapFeatureExtractor, FindsCornersInMetresInTheGridFrame) {
+  const testing::SyntheticWorld world = testing::DistinctRooms(1, kSpacingM);
+  const auto submap = testing::SubmapFromScans(world, 0, testing::PosesInRoom({4.0, 3.0}, 8, 0.0));
+  const SubmapFeatures features = SubmapFeatureExtractor(SubmapFeatureOptions{})
+                                      .Extract(ProbabilityGrid::FromOccupancyGrid(submap->grid()));
+  ASSERT_GT(features.descriptors.size(), 20u);
+  EXPECT_EQ(features.keypoints_m.size(), features.descriptors.size());
+  for (const Eigen::Vector2d& p : features.keypoints_m) {
+    EXPECT_GT(p.x(), -3.0);
+    EXPECT_LT(p.x(), 14.0);
+    EXPECT_GT(p.y(), -3.0);
+    EXPECT_LT(p.y(), 12.0);
+  }
+}
+
+TEST(Relocaliser, BowLookupReturnsTheRightSubmap) {
+  const int rooms = 5;
+  const testing::SyntheticWorld world = testing::DistinctRooms(rooms, kSpacingM);
+  const TestMap map = BuildMap(world, rooms);
+  Relocaliser relocaliser(map.vocabulary, RelocaliserOptions{});
+  for (const auto& submap : map.submaps) relocaliser.AddSubmap(submap, Pose2D());
+  int ranked_first = 0;
+  for (int r = 0; r < rooms; ++r) {
+    const Pose2D start(r * kSpacingM + 3.0, 2.5, 0.7 + 0.4 * r);
+    const QueryMap query = Query(world, start);
+    const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+    ASSERT_FALSE(result.diagnostics.candidates.empty());
+    ranked_first += result.diagnostics.candidates.front().submap_id == r;
+    bool in_top_3 = false;
+    for (std::size_t i = 0; i < 3 && i < result.diagnostics.candidates.size(); ++i)
+      in_top_3 = in_top_3 || result.diagnostics.candidates[i].submap_id == r;
+    EXPECT_TRUE(in_top_3) << "room " << r;
+    ASSERT_EQ(result.status, RelocalisationStatus::kAccepted) << "room " << r;
+    EXPECT_EQ(result.submap_id, r);
+    const Pose2D error = LastPose(start).inverse() * result.T_global_sensor;
+    EXPECT_LT(error.translation().norm(), 0.1) << "room " << r;
+    EXPECT_LT(std::abs(error.yaw()), 2.0 * std::numbers::pi / 180.0) << "room " << r;
+    EXPECT_GT(result.confidence, 0.5);
+    EXPECT_LE(result.confidence, 1.0);
+  }
+  // Measured: 3 of 5 rooms ranked first by the bag of words alone, all in the top 3; verification fixes the
+  // rest.
+  EXPECT_GE(ranked_first, 3);
+}
+
+TEST(Relocaliser, IdenticalPlacesAreAmbiguousNotAGuess) {
+  const testing::SyntheticWorld world = testing::IdenticalRooms(2, kSpacingM);
+  const TestMap map = BuildMap(world, 2);
+  RelocaliserOptions options;
+  options.accept_score = 0.5;  // both rooms match at 0.57 (measured): above it, so only the margin decides
+  Relocaliser relocaliser(map.vocabulary, options);
+  for (const auto& submap : map.submaps) relocaliser.AddSubmap(submap, Pose2D());
+  const QueryMap query = Query(world, Pose2D(3.0, 2.5, 0.4));
+  const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+  EXPECT_EQ(result.status, RelocalisationStatus::kAmbiguous);
+  EXPECT_LT(result.confidence, 0.3);
+  const RelocalisationResult brute = relocaliser.RelocaliseBruteForce(query.points_sensor);
+  EXPECT_EQ(brute.status, RelocalisationStatus::kAmbiguous);
+}
+
+TEST(Relocaliser, APlaceNotInTheMapIsNotFound) {
+  const testing::SyntheticWorld world = testing::DistinctRooms(4, kSpacingM);
+  const TestMap map = BuildMap(world, 3);  // room 3 is not in the map
+  Relocaliser relocaliser(map.vocabulary, RelocaliserOptions{});
+  for (const auto& submap : map.submaps) relocaliser.AddSubmap(submap, Pose2D());
+  const QueryMap query = Query(world, Pose2D(3 * kSpacingM + 3.0, 2.5, 0.2));
+  const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+  EXPECT_NE(result.status, RelocalisationStatus::kAccepted) << "score " << result.score;
+}
+
+TEST(RelocalisationConsistencyCheck, ConfirmsOnlyAfterNAgreeingQueries) {
+  RelocalisationConsistencyOptions options;
+  options.required_agreements = 3;
+  RelocalisationConsistencyCheck check(options);
+  const Pose2D T_global_local(5.0, -2.0, 0.5);
+  auto at = [&](double x) { return Pose2D(x, 1.0, 0.1); };
+  EXPECT_FALSE(check.AddAccepted(T_global_local * at(0.0), at(0.0)).has_value());
+  EXPECT_FALSE(check.AddAccepted(T_global_local * at(1.0), at(1.0)).has_value());
+  const auto confirmed = check.AddAccepted(T_global_local * Pose2D(0.05, 0.0, 0.0) * at(2.0), at(2.0));
+  ASSERT_TRUE(confirmed.has_value());
+  EXPECT_NEAR(confirmed->x(), T_global_local.x(), 0.2);
+  // A disagreeing proposal (a wrong place) restarts the count.
+  EXPECT_FALSE(check.AddAccepted(Pose2D(20.0, 0.0, 0.0) * at(3.0), at(3.0)).has_value());
+  EXPECT_EQ(check.agreeing(), 1u);
+  check.AddRejected();
+  EXPECT_EQ(check.agreeing(), 0u);
+}
+
+}  // namespace
+}  // namespace wsdf

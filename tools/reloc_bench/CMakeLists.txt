@@ -1,0 +1,10 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_library(wsdf_reloc_bench STATIC relocalisation_benchmark.cc)
+target_link_libraries(wsdf_reloc_bench PUBLIC wsdf_relocalisation wsdf_drivers)
+wsdf_target_options(wsdf_reloc_bench)
+
+add_executable(wsdf-reloc-bench reloc_bench_main.cc)
+target_link_libraries(wsdf-reloc-bench PRIVATE wsdf_reloc_bench wsdf_daemon_lib wsdf_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
+wsdf_target_options(wsdf-reloc-bench)
+wsdf_install_program(wsdf-reloc-bench)

@@ -1,0 +1,9 @@
+find_package(CLI11 REQUIRED)
+add_library(wsdf_vocabulary_training STATIC submap_descriptor_collector.cc)
+target_link_libraries(wsdf_vocabulary_training PUBLIC wsdf_relocalisation wsdf_drivers)
+wsdf_target_options(wsdf_vocabulary_training)
+
+add_executable(wsdf-train-vocabulary train_vocabulary_main.cc)
+target_link_libraries(wsdf-train-vocabulary PRIVATE wsdf_vocabulary_training wsdf_build_info CLI11::CLI11)
+wsdf_target_options(wsdf-train-vocabulary)
+wsdf_install_program(wsdf-train-vocabulary)
