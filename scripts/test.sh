@@ -24,7 +24,7 @@ case ${1:-} in
     # keep up, which the front-end at -O0 + ASan does not (to fix: make them independent of speed). The
     # daemon still runs under ASan in DaemonProcessTest and the server and runtime unit tests.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*)$')
     ;;
   --release)
     shift

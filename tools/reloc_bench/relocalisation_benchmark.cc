@@ -45,8 +45,10 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
       const std::optional<FrontEndResult> r = fe.AddScan(log.scans[i].scan, log.scans[i].odometry_pose);
       if (!r.has_value()) continue;
       run.T_global_base[i] = r->T_map_base;
-      if (r->submap_insertion.finished != nullptr && i < run.first_half_end)
+      if (r->submap_insertion.finished != nullptr && i < run.first_half_end) {
         run.map_submaps.emplace_back(r->submap_insertion.finished, Pose2D());
+        run.map_scans_end = i + 1;
+      }
     }
     return run;
   }
@@ -64,8 +66,10 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
     if (!r.has_value()) continue;
     if (r->node.has_value()) last_node = r->node;
     records.push_back({i, r->front_end.T_map_base, last_node});
-    if (r->front_end.submap_insertion.finished != nullptr && i < run.first_half_end)
+    if (r->front_end.submap_insertion.finished != nullptr && i < run.first_half_end) {
       first_half_submaps.push_back(r->front_end.submap_insertion.finished);
+      run.map_scans_end = i + 1;
+    }
   }
   system.Finish();
   const SlamBackEnd& back_end = system.back_end();
@@ -84,7 +88,7 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
 
 std::vector<std::size_t> SelectQueries(const ReferenceRun& run, const RelocBenchOptions& options) {
   std::vector<Eigen::Vector2d> first_half;
-  for (std::size_t i = 0; i < run.first_half_end; ++i)
+  for (std::size_t i = 0; i < run.map_scans_end; ++i)
     if (run.T_global_base[i].has_value()) first_half.push_back(run.T_global_base[i]->translation());
   std::vector<std::size_t> queries;
   const std::size_t start = std::max(run.first_half_end, options.window_scans);

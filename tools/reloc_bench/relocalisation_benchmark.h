@@ -21,6 +21,9 @@ struct ReferenceRun {
   std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> map_submaps;  ///< (submap, T_global_grid)
   std::vector<std::optional<Pose2D>> T_global_base;                           ///< By log scan index.
   std::size_t first_half_end = 0;  ///< Index of the first scan of the second half.
+  /// The scan that finished the last map submap: later first-half scans are only in unfinished submaps, so
+  /// the map covers the first half's trajectory up to here.
+  std::size_t map_scans_end = 0;
 };
 
 /// With `slam`, runs SlamSystem over the whole log (synchronously, deterministic) and takes the optimised
@@ -48,7 +51,8 @@ struct QueryOutcome {
   double brute_error_deg = -1.0;
 };
 
-/// The query scans: every k-th of the second half within the distance of the first half's trajectory.
+/// The query scans: every k-th of the second half within the distance of the first half's trajectory (its
+/// part covered by the map's finished submaps, up to map_scans_end).
 std::vector<std::size_t> SelectQueries(const ReferenceRun& run, const RelocBenchOptions& options);
 
 /// The window of scans ending at `scan` for the query map builder.
