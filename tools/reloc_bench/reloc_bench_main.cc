@@ -168,7 +168,8 @@ int main(int argc, char** argv) {
     for (const std::string& path : other_logs) {
       const wsdf::carmen::CarmenLog other = wsdf::carmen::ReadCarmenLog(path);
       wsdf::ReferenceRun none;
-      none.T_global_base.assign(other.scans.size(), std::nullopt);
+      none.T_global_base.assign(other.scans.size(), wsdf::Pose2D());
+      none.has_pose.assign(other.scans.size(), 0);
       std::vector<std::size_t> other_queries;
       for (std::size_t i = bench.window_scans; i < other.scans.size(); i += other_every)
         other_queries.push_back(i);

@@ -26,7 +26,8 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
                                std::size_t max_scans) {
   ReferenceRun run;
   const std::size_t total = std::min(log.scans.size(), max_scans);
-  run.T_global_base.assign(total, std::nullopt);
+  run.T_global_base.assign(total, Pose2D());
+  run.has_pose.assign(total, 0);
   if (total == 0) return run;
   const double t_half = 0.5 * (log.scans.front().ipc_timestamp_s + log.scans[total - 1].ipc_timestamp_s);
   run.first_half_end = total;
@@ -45,6 +46,7 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
       const std::optional<FrontEndResult> r = fe.AddScan(log.scans[i].scan, log.scans[i].odometry_pose);
       if (!r.has_value()) continue;
       run.T_global_base[i] = r->T_map_base;
+      run.has_pose[i] = 1;
       if (r->submap_insertion.finished != nullptr && i < run.first_half_end) {
         run.map_submaps.emplace_back(r->submap_insertion.finished, Pose2D());
         run.map_scans_end = i + 1;
@@ -80,6 +82,7 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
       pose = back_end.NodePose(n) * (back_end.NodeLocalPose(n).inverse() * record.T_local_base);
     }
     run.T_global_base[record.scan] = pose;
+    run.has_pose[record.scan] = 1;
   }
   for (const auto& submap : first_half_submaps)
     run.map_submaps.emplace_back(submap, back_end.T_global_grid(*submap));
@@ -89,12 +92,12 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
 std::vector<std::size_t> SelectQueries(const ReferenceRun& run, const RelocBenchOptions& options) {
   std::vector<Eigen::Vector2d> first_half;
   for (std::size_t i = 0; i < run.map_scans_end; ++i)
-    if (run.T_global_base[i].has_value()) first_half.push_back(run.T_global_base[i]->translation());
+    if (run.has_pose[i] != 0) first_half.push_back(run.T_global_base[i].translation());
   std::vector<std::size_t> queries;
   const std::size_t start = std::max(run.first_half_end, options.window_scans);
   for (std::size_t i = start; i < run.T_global_base.size(); i += options.query_every) {
-    if (!run.T_global_base[i].has_value()) continue;
-    const Eigen::Vector2d p = run.T_global_base[i]->translation();
+    if (run.has_pose[i] == 0) continue;
+    const Eigen::Vector2d p = run.T_global_base[i].translation();
     const bool near = std::any_of(first_half.begin(), first_half.end(), [&](const Eigen::Vector2d& q) {
       return (p - q).norm() <= options.max_distance_to_map_m;
     });
@@ -125,14 +128,15 @@ std::vector<QueryOutcome> RunQueries(const carmen::CarmenLog& log, const Referen
     outcome.build_ms = MsSince(build_start);
     // The window's last scan may have been dropped by the fresh front-end; then its pose is not the query's.
     outcome.result = relocaliser.Relocalise(query.grid, query.points_sensor);
-    const std::optional<Pose2D>& reference = run.T_global_base[outcome.scan];
-    if (outcome.result.status == RelocalisationStatus::kAccepted && reference.has_value())
-      Compare(outcome.result.T_global_sensor * options.T_base_sensor.inverse(), *reference, &outcome.error_m,
+    const bool has_reference = run.has_pose[outcome.scan] != 0;
+    const Pose2D& reference = run.T_global_base[outcome.scan];
+    if (outcome.result.status == RelocalisationStatus::kAccepted && has_reference)
+      Compare(outcome.result.T_global_sensor * options.T_base_sensor.inverse(), reference, &outcome.error_m,
               &outcome.error_deg);
     if (options.brute_force_every > 0 && q % options.brute_force_every == 0) {
       outcome.brute_force = relocaliser.RelocaliseBruteForce(query.points_sensor);
-      if (outcome.brute_force->status == RelocalisationStatus::kAccepted && reference.has_value())
-        Compare(outcome.brute_force->T_global_sensor * options.T_base_sensor.inverse(), *reference,
+      if (outcome.brute_force->status == RelocalisationStatus::kAccepted && has_reference)
+        Compare(outcome.brute_force->T_global_sensor * options.T_base_sensor.inverse(), reference,
                 &outcome.brute_error_m, &outcome.brute_error_deg);
     }
     outcomes.push_back(std::move(outcome));

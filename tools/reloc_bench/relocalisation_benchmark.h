@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -19,7 +20,10 @@ namespace wsdf {
 /// global poses, and every scan's reference pose (the run's own estimate: optimised with --slam).
 struct ReferenceRun {
   std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> map_submaps;  ///< (submap, T_global_grid)
-  std::vector<std::optional<Pose2D>> T_global_base;                           ///< By log scan index.
+  /// By log scan index; has_pose[i] = 0 where the scan was dropped. (Not std::optional<Pose2D>: GCC 12 -O3
+  /// reports a false -Wnull-dereference on vectors of it.)
+  std::vector<Pose2D> T_global_base;
+  std::vector<std::uint8_t> has_pose;
   std::size_t first_half_end = 0;  ///< Index of the first scan of the second half.
   /// The scan that finished the last map submap: later first-half scans are only in unfinished submaps, so
   /// the map covers the first half's trajectory up to here.
