@@ -19,12 +19,12 @@ case ${1:-} in
     # speed the test can hold; the other HIL tests — 1x excerpt, silent CAN, kill -9, Helios — do run), and
     # without the three slowest searches (SlamLoop: ~200 s each, NeverPrunesTheOptimum: ~190 s, the CSAIL
     # --slam prefix, all at -O0 + ASan; the same code runs under ASan in the shorter slam, matching and
-    # back-end tests), so that CI stays inside its budget.
+    # back-end tests), and without the CSAIL relocalisation guard (38 s optimised), so that CI stays inside its budget.
     # Also without the HIL label: those replay recordings at 1-4x into the real daemon and expect it to keep
     # up, which the front-end at -O0 + ASan does not. PipelineTest.* do run: they wait until the pipeline
     # has consumed what was sent, whatever its speed.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift
