@@ -31,7 +31,10 @@ OrbDescriptor Majority(std::span<const OrbDescriptor> descriptors,
   std::array<std::uint32_t, 256> ones{};
   for (const std::uint32_t m : members) {
     const OrbDescriptor& d = descriptors[m];
-    for (std::size_t bit = 0; bit < 256; ++bit) ones[bit] += (d[bit / 8] >> (bit % 8)) & 1u;
+    for (std::size_t bit = 0; bit < 256; ++bit) {
+      const unsigned byte = d[bit / 8];  // unsigned before the shift: no int promotion (-Wsign-conversion)
+      ones[bit] += (byte >> (bit % 8)) & 1u;
+    }
   }
   OrbDescriptor centre{};
   for (std::size_t bit = 0; bit < 256; ++bit)
