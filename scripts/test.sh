@@ -15,16 +15,16 @@ case ${1:-} in
     build_dir=$root/build-asan
     WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    # Without the package test, without the whole-recording HIL run (the daemon at 4x under ASan is not a
-    # speed the test can hold; the other HIL tests — 1x excerpt, silent CAN, kill -9, Helios — do run), and
-    # without the three slowest searches (SlamLoop: ~200 s each, NeverPrunesTheOptimum: ~190 s, the CSAIL
-    # --slam prefix, all at -O0 + ASan; the same code runs under ASan in the shorter slam, matching and
-    # back-end tests), and without the CSAIL relocalisation guard (38 s optimised), so that CI stays inside its budget.
-    # Also without the HIL label: those replay recordings at 1-4x into the real daemon and expect it to keep
-    # up, which the front-end at -O0 + ASan does not. PipelineTest.* do run: they wait until the pipeline
-    # has consumed what was sent, whatever its speed.
+    # Without the package test (a package of sanitizer builds is no use) and without the HIL label: those
+    # replay recordings at 1-4x into the real daemon and expect it to keep up, which the front-end at -O0 + ASan
+    # does not. PipelineTest.* do run: they wait until the pipeline has consumed what was sent, whatever its
+    # speed; the daemon also runs under ASan in DaemonProcessTest and the server and runtime unit tests.
+    # Also without the slowest searches, so that CI stays inside its budget (each runs in the other two
+    # suites): SlamLoop (~200 s each at -O0 + ASan), NeverPrunesTheOptimum (~190 s), the CSAIL --slam prefix,
+    # the CSAIL relocalisation guard (38 s optimised) and the Localiser's synthetic drives (35-200+ s each);
+    # the same code runs under ASan in the shorter slam, matching, back-end, state and relocalisation tests.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift
