@@ -21,10 +21,11 @@ case ${1:-} in
     # speed; the daemon also runs under ASan in DaemonProcessTest and the server and runtime unit tests.
     # Also without the slowest searches, so that CI stays inside its budget (each runs in the other two
     # suites): SlamLoop (~200 s each at -O0 + ASan), NeverPrunesTheOptimum (~190 s), the CSAIL --slam prefix,
-    # the CSAIL relocalisation guard (38 s optimised) and the Localiser's synthetic drives (35-200+ s each);
+    # the CSAIL relocalisation guard (38 s optimised), the Relocaliser's synthetic rooms (~170 s each) and the
+    # Localiser's synthetic drives (35-200+ s each);
     # the same code runs under ASan in the shorter slam, matching, back-end, state and relocalisation tests.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|Relocaliser\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift
