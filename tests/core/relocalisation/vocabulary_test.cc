@@ -60,7 +60,8 @@ TEST(Vocabulary, RoundTripsThroughBytes) {
   ASSERT_TRUE(Vocabulary::Parse(bytes, &parsed, &error)) << error;
   EXPECT_EQ(parsed.Serialize(), bytes);
   EXPECT_EQ(parsed.num_words(), vocabulary.num_words());
-  for (const OrbDescriptor& d : TrainingMaps()[2]) EXPECT_EQ(parsed.WordOf(d), vocabulary.WordOf(d));
+  const auto maps = TrainingMaps();  // a named copy: ranging over TrainingMaps()[2] read a dead temporary
+  for (const OrbDescriptor& d : maps[2]) EXPECT_EQ(parsed.WordOf(d), vocabulary.WordOf(d));
 }
 
 TEST(Vocabulary, RefusesCorruptBytes) {
