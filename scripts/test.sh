@@ -24,9 +24,11 @@ case ${1:-} in
     # suites): SlamLoop (~200 s each at -O0 + ASan), NeverPrunesTheOptimum (~190 s), the CSAIL --slam prefix,
     # the CSAIL relocalisation guard (38 s optimised), the Relocaliser's synthetic rooms (~170 s each) and the
     # Localiser's synthetic drives (35-200+ s each);
-    # the same code runs under ASan in the shorter slam, matching, back-end, state and relocalisation tests.
+    # the saved-state tests (each first builds a synthetic SLAM state: 150+ s each under ASan; to fix: a
+    # smaller state); the same code runs under ASan in the shorter slam, matching, back-end and
+    # relocalisation tests, and the state loader in its fuzz target.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|Relocaliser\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|Relocaliser\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*|(BothFrontEnds/)?SlamStateCodec(Errors)?\..*|SlamStateFile\..*)$')
     ;;
   --release)
     shift
