@@ -5,7 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 
 namespace wsdf {
 

@@ -4,8 +4,8 @@
 #include <span>
 #include <string>
 
-#include "core/map_image.h"
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
+#include "core/map/map_image.h"
 
 namespace wsdf {
 

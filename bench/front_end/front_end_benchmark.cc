@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "core/front_end.h"
-#include "core/hector_gn_matcher.h"
-#include "core/scan_filter.h"
-#include "core/wsdf_lm_matcher.h"
+#include "core/front_end/front_end.h"
+#include "core/front_end/scan_filter.h"
+#include "core/matching/hector_gn_matcher.h"
+#include "core/matching/wsdf_lm_matcher.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "tests/core/synthetic_world.h"
 

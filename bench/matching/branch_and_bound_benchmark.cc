@@ -6,8 +6,8 @@
 
 #include <vector>
 
+#include "core/front_end/scan_filter.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
-#include "core/scan_filter.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "tests/core/matching/real_submap.h"
 

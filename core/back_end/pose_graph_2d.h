@@ -10,7 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf {
 

@@ -4,9 +4,9 @@
 #include <span>
 #include <string>
 
+#include "core/common/stamped_pose2d.h"
 #include "core/evaluation/summary_statistics.h"
 #include "core/evaluation/trajectory_index.h"
-#include "core/stamped_pose2d.h"
 
 namespace wsdf {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf {
 

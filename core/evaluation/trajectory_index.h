@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/stamped_pose2d.h"
+#include "core/common/stamped_pose2d.h"
 
 namespace wsdf {
 

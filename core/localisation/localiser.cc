@@ -7,9 +7,9 @@
 #include <numbers>
 #include <utility>
 
+#include "core/front_end/scan_filter.h"
 #include "core/localisation/nearby_submaps_candidate_source.h"
 #include "core/localisation/scan_grid_score.h"
-#include "core/scan_filter.h"
 
 namespace wsdf {
 

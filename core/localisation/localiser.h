@@ -7,12 +7,12 @@
 #include <string_view>
 #include <vector>
 
-#include "core/laser_scan.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 #include "core/localisation/relocalisation_candidate_source.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
 #include "core/matching/probability_grid.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
 #include "core/slam/slam_state.h"
 
 namespace wsdf {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf {
 

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "core/common/pose2d.h"
 #include "core/matching/probability_grid.h"
-#include "core/pose2d.h"
 #include "core/slam/slam_state.h"
 
 namespace wsdf {

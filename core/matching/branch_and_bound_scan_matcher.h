@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "core/common/pose2d.h"
 #include "core/matching/precomputation_grid_stack.h"
 #include "core/matching/probability_grid.h"
-#include "core/pose2d.h"
 
 namespace wsdf {
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "core/grid_geometry.h"
-#include "core/occupancy_grid.h"
+#include "core/map/grid_geometry.h"
+#include "core/map/occupancy_grid.h"
 
 namespace wsdf {
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf::odometry {
 

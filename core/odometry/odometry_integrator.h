@@ -5,11 +5,11 @@
 #include <optional>
 #include <string>
 
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 #include "core/odometry/body_velocity.h"
 #include "core/odometry/imu_measurement.h"
 #include "core/odometry/timed_pose_buffer.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
 
 namespace wsdf::odometry {
 

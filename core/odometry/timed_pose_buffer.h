@@ -4,8 +4,8 @@
 #include <deque>
 #include <optional>
 
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf::odometry {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf::odometry {
 

@@ -5,8 +5,8 @@
 #include <set>
 #include <utility>
 
-#include "core/scan_filter.h"
-#include "core/scan_to_map_matcher.h"
+#include "core/front_end/scan_filter.h"
+#include "core/matching/scan_to_map_matcher.h"
 
 namespace wsdf {
 

@@ -8,11 +8,11 @@
 
 #include <Eigen/Core>
 
-#include "core/front_end.h"
-#include "core/laser_scan.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
+#include "core/front_end/front_end.h"
+#include "core/map/occupancy_grid.h"
 #include "core/matching/probability_grid.h"
-#include "core/occupancy_grid.h"
-#include "core/pose2d.h"
 
 namespace wsdf {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf {
 

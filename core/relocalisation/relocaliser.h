@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
+#include "core/common/pose2d.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
 #include "core/matching/probability_grid.h"
-#include "core/pose2d.h"
 #include "core/relocalisation/bow_database.h"
 #include "core/relocalisation/submap_feature_extractor.h"
 #include "core/relocalisation/vocabulary.h"

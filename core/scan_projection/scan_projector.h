@@ -6,11 +6,11 @@
 
 #include <Eigen/Core>
 
-#include "core/laser_scan.h"
+#include "core/common/laser_scan.h"
+#include "core/common/sensor_time.h"
 #include "core/scan_projection/deskew_points.h"
 #include "core/scan_projection/scan_projection_options.h"
 #include "core/scan_projection/timed_point3d.h"
-#include "core/sensor_time.h"
 
 namespace wsdf {
 

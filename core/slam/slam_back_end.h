@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
 #include "core/submaps/submap.h"
 
 namespace wsdf {

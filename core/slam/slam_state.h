@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "core/back_end/pose_graph_2d.h"
-#include "core/front_end.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
+#include "core/front_end/front_end.h"
 #include "core/submaps/submap.h"
 
 namespace wsdf {

@@ -3,7 +3,7 @@
 #include <cassert>
 #include <utility>
 
-#include "core/scan_filter.h"
+#include "core/front_end/scan_filter.h"
 
 namespace wsdf {
 

@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "core/front_end.h"
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
+#include "core/front_end/front_end.h"
 #include "core/slam/slam_back_end.h"
 #include "core/slam/slam_state.h"
 

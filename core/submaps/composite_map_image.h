@@ -2,9 +2,9 @@
 
 #include <span>
 
-#include "core/map_image.h"
-#include "core/occupancy_grid.h"
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
+#include "core/map/map_image.h"
+#include "core/map/occupancy_grid.h"
 
 namespace wsdf {
 

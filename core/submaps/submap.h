@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "core/occupancy_grid.h"
-#include "core/pose2d.h"
-#include "core/scan_to_map_matcher.h"
+#include "core/common/pose2d.h"
+#include "core/map/occupancy_grid.h"
+#include "core/matching/scan_to_map_matcher.h"
 
 namespace wsdf {
 

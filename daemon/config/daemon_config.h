@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <string>
 
-#include "core/clock_mapper.h"
-#include "core/front_end.h"
+#include "core/common/clock_mapper.h"
+#include "core/front_end/front_end.h"
 #include "daemon/config/can_config.h"
-#include "daemon/runtime/sensor_to_scan_options.h"
 #include "daemon/live_view/live_view_options.h"
+#include "daemon/runtime/sensor_to_scan_options.h"
 #include "daemon/server/pose_server_options.h"
 #include "drivers/robosense/robosense_driver.h"
 #include "drivers/robosense/udp_packet_source.h"

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/stamped_pose2d.h"
+#include "core/common/stamped_pose2d.h"
 
 namespace wsdf {
 

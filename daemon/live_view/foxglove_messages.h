@@ -5,8 +5,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 #include "daemon/live_view/live_map.h"
 #include "daemon/server/pose_message.h"
 

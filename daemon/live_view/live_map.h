@@ -4,8 +4,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf::daemon {
 

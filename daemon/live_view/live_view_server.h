@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 #include "daemon/live_view/beast_includes.h"
 #include "daemon/live_view/live_map.h"
 #include "daemon/live_view/live_view_channels.h"

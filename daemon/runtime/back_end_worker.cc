@@ -5,8 +5,8 @@
 #include <system_error>
 #include <utility>
 
-#include "core/occupancy_grid.h"
-#include "core/scan_to_map_matcher.h"
+#include "core/map/occupancy_grid.h"
+#include "core/matching/scan_to_map_matcher.h"
 #include "core/submaps/composite_map_image.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/map_writer.h"

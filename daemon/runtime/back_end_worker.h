@@ -14,11 +14,11 @@
 
 #include <Eigen/Core>
 
-#include "core/map_image.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
+#include "core/common/stamped_pose2d.h"
+#include "core/map/map_image.h"
 #include "core/slam/slam_back_end.h"
-#include "core/stamped_pose2d.h"
 #include "core/submaps/submap.h"
 #include "daemon/runtime/bounded_queue.h"
 #include "daemon/server/daemon_service.h"

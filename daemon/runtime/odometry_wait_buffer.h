@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "daemon/runtime/sensor_event.h"
 
 namespace wsdf::runtime {

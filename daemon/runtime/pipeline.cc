@@ -11,7 +11,7 @@
 #include <boost/asio/post.hpp>
 #pragma GCC diagnostic pop
 
-#include "core/scan_filter.h"
+#include "core/front_end/scan_filter.h"
 #include "core/slam/slam_system.h"
 #include "daemon/runtime/process_cpu_meter.h"
 #include "daemon/runtime/realtime_setup.h"

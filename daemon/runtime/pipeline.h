@@ -19,8 +19,8 @@
 
 #include <spdlog/logger.h>
 
-#include "core/clock_mapper.h"
-#include "core/front_end.h"
+#include "core/common/clock_mapper.h"
+#include "core/front_end/front_end.h"
 #include "daemon/config/daemon_config.h"
 #include "daemon/runtime/back_end_worker.h"
 #include "daemon/runtime/bounded_queue.h"

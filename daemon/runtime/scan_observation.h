@@ -2,7 +2,7 @@
 
 #include <functional>
 
-#include "core/laser_scan.h"
+#include "core/common/laser_scan.h"
 #include "daemon/server/pose_message.h"
 
 namespace wsdf::runtime {

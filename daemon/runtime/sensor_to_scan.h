@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/laser_scan.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 #include "core/odometry/odometry_integrator.h"
 #include "core/odometry/wheel_odometry_model.h"
-#include "core/pose2d.h"
 #include "core/scan_projection/scan_projection_options.h"
 #include "core/scan_projection/scan_projector.h"
 #include "core/scan_projection/timed_point3d.h"

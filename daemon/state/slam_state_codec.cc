@@ -9,8 +9,8 @@
 #include <memory>
 #include <utility>
 
-#include "core/hector_gn_matcher.h"
-#include "core/wsdf_lm_matcher.h"
+#include "core/matching/hector_gn_matcher.h"
+#include "core/matching/wsdf_lm_matcher.h"
 #include "daemon/state/slam_state_proto_reader.h"
 #include "slam_state.pb.h"
 

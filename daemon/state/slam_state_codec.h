@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "core/slam/slam_state.h"
 
 namespace wsdf {

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "core/slam/slam_state.h"
 
 namespace wsdf {

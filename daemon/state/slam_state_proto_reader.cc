@@ -5,8 +5,8 @@
 #include <memory>
 #include <utility>
 
-#include "core/hector_gn_matcher.h"
-#include "core/wsdf_lm_matcher.h"
+#include "core/matching/hector_gn_matcher.h"
+#include "core/matching/wsdf_lm_matcher.h"
 
 namespace wsdf {
 namespace {

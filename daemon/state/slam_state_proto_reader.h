@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "core/slam/slam_state.h"
 #include "slam_state.pb.h"
 

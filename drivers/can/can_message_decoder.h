@@ -6,9 +6,9 @@
 #include <variant>
 #include <vector>
 
+#include "core/common/sensor_time.h"
 #include "core/odometry/imu_measurement.h"
 #include "core/odometry/wheel_odometry_measurement.h"
-#include "core/sensor_time.h"
 #include "drivers/can/can_frame.h"
 #include "drivers/can/can_message_map.h"
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 #include "drivers/carmen/carmen_log_error.h"
 #include "drivers/carmen/carmen_log_parser.h"
 

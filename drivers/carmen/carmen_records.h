@@ -3,8 +3,8 @@
 #include <string>
 #include <variant>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf::carmen {
 

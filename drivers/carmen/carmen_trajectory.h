@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/stamped_pose2d.h"
+#include "core/common/stamped_pose2d.h"
 #include "drivers/carmen/carmen_log_reader.h"
 
 namespace wsdf::carmen {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <optional>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf::carmen {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/lidar_point.h"
 
 namespace wsdf {

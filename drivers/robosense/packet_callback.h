@@ -4,7 +4,7 @@
 #include <functional>
 #include <span>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf {
 

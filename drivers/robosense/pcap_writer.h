@@ -7,7 +7,7 @@
 #include <span>
 #include <string>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 struct pcap;
 struct pcap_dumper;

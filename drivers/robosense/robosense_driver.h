@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/lidar_frame.h"
 #include "drivers/robosense/robosense_calibration.h"
 #include "drivers/robosense/robosense_device_info.h"

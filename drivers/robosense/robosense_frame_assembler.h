@@ -4,7 +4,7 @@
 #include <functional>
 #include <string>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/lidar_frame.h"
 #include "drivers/robosense/robosense_msop_decoder.h"
 

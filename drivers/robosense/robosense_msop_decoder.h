@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/lidar_point.h"
 #include "drivers/robosense/robosense_calibration.h"
 #include "drivers/robosense/robosense_model.h"

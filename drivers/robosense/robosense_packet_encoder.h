@@ -3,7 +3,7 @@
 #include <array>
 #include <cstdint>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/robosense_calibration.h"
 #include "drivers/robosense/robosense_device_info.h"
 #include "drivers/robosense/robosense_model.h"

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "core/laser_scan.h"
-#include "core/pose2d.h"
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf::testing {
 

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "core/stamped_pose2d.h"
+#include "core/common/stamped_pose2d.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "tools/ctl/pose_client.h"
 

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/stamped_pose2d.h"
 #include "core/localisation/localiser.h"
 #include "core/slam/slam_state.h"
-#include "core/stamped_pose2d.h"
 #include "drivers/carmen/carmen_log_reader.h"
 
 namespace wsdf {

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "daemon/files/output_set.h"
 #include "drivers/carmen/carmen_log_reader.h"
 

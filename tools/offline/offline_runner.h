@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "core/front_end.h"
-#include "core/map_image.h"
-#include "core/stamped_pose2d.h"
+#include "core/common/stamped_pose2d.h"
+#include "core/front_end/front_end.h"
+#include "core/map/map_image.h"
 #include "drivers/carmen/carmen_log_reader.h"
 
 namespace wsdf {

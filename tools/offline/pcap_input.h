@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "daemon/config/daemon_config.h"
 #include "daemon/runtime/sensor_to_scan.h"
 #include "drivers/carmen/carmen_log_reader.h"

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <optional>
 
-#include "core/occupancy_grid.h"
-#include "core/scan_filter.h"
-#include "core/scan_to_map_matcher.h"
+#include "core/front_end/scan_filter.h"
+#include "core/map/occupancy_grid.h"
+#include "core/matching/scan_to_map_matcher.h"
 
 namespace wsdf {
 namespace {

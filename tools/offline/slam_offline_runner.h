@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/map_image.h"
+#include "core/common/stamped_pose2d.h"
+#include "core/map/map_image.h"
 #include "core/slam/slam_system.h"
-#include "core/stamped_pose2d.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "tools/offline/offline_runner.h"
 

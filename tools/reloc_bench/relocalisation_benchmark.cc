@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 
 namespace wsdf {
 namespace {

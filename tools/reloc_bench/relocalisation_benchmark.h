@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 #include "core/relocalisation/query_map_builder.h"
 #include "core/relocalisation/relocaliser.h"
 #include "core/slam/slam_system.h"

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "tools/replay/replay_time_map.h"
 
 namespace wsdf::replay {

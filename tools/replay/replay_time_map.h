@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf::replay {
 

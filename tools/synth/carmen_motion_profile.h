@@ -3,9 +3,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 #include "core/odometry/body_velocity.h"
-#include "core/pose2d.h"
-#include "core/sensor_time.h"
 
 namespace wsdf::synth {
 

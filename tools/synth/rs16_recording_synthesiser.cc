@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
 
 namespace wsdf::synth {
 namespace {

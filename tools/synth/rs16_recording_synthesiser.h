@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/laser_scan.h"
-#include "core/sensor_time.h"
+#include "core/common/laser_scan.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/pcap_writer.h"
 #include "drivers/robosense/robosense_calibration.h"
 #include "drivers/robosense/robosense_model.h"

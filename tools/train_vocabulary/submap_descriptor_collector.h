@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/front_end.h"
+#include "core/front_end/front_end.h"
 #include "core/relocalisation/orb_descriptor.h"
 #include "core/relocalisation/submap_feature_extractor.h"
 #include "core/submaps/submap.h"

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/hector_gn_matcher.h"
-#include "core/wsdf_lm_matcher.h"
+#include "core/matching/hector_gn_matcher.h"
+#include "core/matching/wsdf_lm_matcher.h"
 #include "tests/core/slam/synthetic_slam_state.h"
 
 namespace wsdf {

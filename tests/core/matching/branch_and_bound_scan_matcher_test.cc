@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/occupancy_grid.h"
-#include "core/scan_filter.h"
+#include "core/front_end/scan_filter.h"
+#include "core/map/occupancy_grid.h"
 #include "tests/core/synthetic_world.h"
 
 namespace wsdf {

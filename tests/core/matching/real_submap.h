@@ -5,9 +5,9 @@
 
 #include <Eigen/Core>
 
+#include "core/front_end/scan_filter.h"
+#include "core/map/occupancy_grid.h"
 #include "core/matching/probability_grid.h"
-#include "core/occupancy_grid.h"
-#include "core/scan_filter.h"
 #include "drivers/carmen/carmen_log_reader.h"
 
 namespace wsdf::testing {

@@ -8,12 +8,12 @@
 
 #include <Eigen/Core>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
+#include "core/front_end/scan_filter.h"
+#include "core/matching/wsdf_lm_matcher.h"
 #include "core/relocalisation/orb_descriptor.h"
 #include "core/relocalisation/query_map_builder.h"
-#include "core/scan_filter.h"
 #include "core/submaps/submap.h"
-#include "core/wsdf_lm_matcher.h"
 #include "tests/core/synthetic_world.h"
 
 namespace wsdf::testing {

@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/pose2d.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
 #include "core/scan_projection/deskew_points.h"
 #include "core/scan_projection/timed_point3d.h"
-#include "core/sensor_time.h"
 
 namespace wsdf::test {
 

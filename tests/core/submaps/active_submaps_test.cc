@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/front_end.h"
-#include "core/scan_filter.h"
-#include "core/wsdf_lm_matcher.h"
+#include "core/front_end/front_end.h"
+#include "core/front_end/scan_filter.h"
+#include "core/matching/wsdf_lm_matcher.h"
 #include "tests/core/synthetic_world.h"
 
 namespace wsdf {

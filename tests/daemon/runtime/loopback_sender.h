@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 
 namespace wsdf::runtime::test {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sensor_time.h"
+#include "core/common/sensor_time.h"
 #include "drivers/robosense/pcap_packet_source.h"
 
 namespace wsdf::robosense::test_util {

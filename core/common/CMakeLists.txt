@@ -1,0 +1,3 @@
+target_sources(wsdf_core PRIVATE
+  clock_mapper.cc
+)

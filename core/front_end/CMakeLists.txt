@@ -1,0 +1,5 @@
+target_sources(wsdf_core PRIVATE
+  front_end.cc
+  motion_filter.cc
+  scan_filter.cc
+)

@@ -1,0 +1,222 @@
+#include "core/front_end/front_end.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace wsdf {
+namespace {
+
+void Accumulate(const ScanFilterStats& scan, ScanFilterStats* total) {
+  total->beams += scan.beams;
+  total->kept += scan.kept;
+  total->non_finite += scan.non_finite;
+  total->negative += scan.negative;
+  total->too_short += scan.too_short;
+  total->no_return += scan.no_return;
+  total->too_long += scan.too_long;
+}
+
+std::unique_ptr<ScanToMapMatcher> MakeMatcher(const FrontEndOptions& options) {
+  if (options.kind == FrontEndKind::kHectorGn) return std::make_unique<HectorGnMatcher>(options.hector_gn);
+  return std::make_unique<WsdfLmMatcher>(options.wsdf_lm);
+}
+
+}  // namespace
+
+std::string_view ToString(FrontEndKind kind) {
+  return kind == FrontEndKind::kHectorGn ? "hector-gn" : "wsdf-lm";
+}
+
+bool ParseFrontEndKind(std::string_view name, FrontEndKind* kind) {
+  if (name == "wsdf-lm")
+    *kind = FrontEndKind::kWsdfLm;
+  else if (name == "hector-gn")
+    *kind = FrontEndKind::kHectorGn;
+  else
+    return false;
+  return true;
+}
+
+std::string FrontEndOptions::Validate() const {
+  for (const std::string& error :
+       {scan_filter.Validate(), kind == FrontEndKind::kWsdfLm ? wsdf_lm.Validate() : hector_gn.Validate(),
+        motion_filter.Validate()}) {
+    if (!error.empty()) return error;
+  }
+  if (const std::string error = submaps.Validate(); !error.empty()) return error;
+  if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
+  if (!(odometry_prior_sigma_m >= 0.0) || !(odometry_prior_sigma_rad > 0.0))
+    return "odometry_prior_sigma_m must be >= 0 and odometry_prior_sigma_rad > 0";
+  return {};
+}
+
+FrontEnd::FrontEnd(const FrontEndOptions& options)
+    : options_(options), motion_filter_(options.motion_filter) {
+  assert(options.Validate().empty());
+  if (options.submaps.enabled()) {
+    active_submaps_.emplace(options.submaps, [options] { return MakeMatcher(options); });
+  } else {
+    matcher_ = MakeMatcher(options);
+  }
+}
+
+const ScanToMapMatcher* FrontEnd::matcher() const {
+  return active_submaps_.has_value() ? active_submaps_->matching_map() : matcher_.get();
+}
+
+std::size_t FrontEnd::MemoryBytes() const {
+  return active_submaps_.has_value() ? active_submaps_->MemoryBytes() : matcher_->MemoryBytes();
+}
+
+void FrontEnd::Insert(const FilteredScan& filtered, const Pose2D& T_map_base, FrontEndResult* result) {
+  const Pose2D T_map_sensor = T_map_base * options_.T_base_sensor;
+  if (active_submaps_.has_value()) {
+    result->submap_insertion =
+        active_submaps_->Insert(filtered.points_sensor, filtered.ranges_m, T_map_sensor);
+  } else {
+    matcher_->Insert(filtered.points_sensor, filtered.ranges_m, T_map_sensor);
+  }
+}
+
+std::optional<Pose2D> FrontEnd::ConstantVelocityPrediction(SensorTime stamp) const {
+  if (!previous_stamp_.has_value()) return std::nullopt;
+  const double last_interval_s = ToSeconds(*last_stamp_ - *previous_stamp_);
+  if (!(last_interval_s > 0.0)) return std::nullopt;
+  const Pose2D delta = previous_T_map_base_.inverse() * last_T_map_base_;
+  const double ratio = std::clamp(ToSeconds(stamp - *last_stamp_) / last_interval_s, 0.0, 3.0);
+  return last_T_map_base_ * Pose2D(ratio * delta.translation(), ratio * delta.yaw());
+}
+
+std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
+                                                        const std::optional<Pose2D>& T_odom_base) const {
+  std::vector<Prediction> predictions;
+  if (options_.use_odometry && T_odom_base.has_value() && last_T_odom_base_.has_value()) {
+    predictions.push_back(
+        {last_T_map_base_ * (last_T_odom_base_->inverse() * *T_odom_base), PredictionSource::kOdometry});
+  }
+  const bool alternatives = predictions.empty() || options_.try_alternative_predictions;
+  if (alternatives && options_.constant_velocity) {
+    if (const std::optional<Pose2D> cv = ConstantVelocityPrediction(stamp)) {
+      predictions.push_back({*cv, PredictionSource::kConstantVelocity});
+    }
+  }
+  if (alternatives) predictions.push_back({last_T_map_base_, PredictionSource::kPreviousPose});
+  // Keep the first prediction and those that differ enough from every one kept before them.
+  std::vector<Prediction> distinct;
+  for (const Prediction& p : predictions) {
+    const bool is_new = std::all_of(distinct.begin(), distinct.end(), [&](const Prediction& kept) {
+      const Pose2D d = kept.T_map_base.inverse() * p.T_map_base;
+      return d.translation().norm() > options_.alternative_min_difference_m ||
+             std::abs(d.yaw()) > options_.alternative_min_difference_rad;
+    });
+    if (is_new) distinct.push_back(p);
+    if (!options_.try_alternative_predictions) break;
+  }
+  return distinct;
+}
+
+bool FrontEnd::AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const {
+  if (!match.usable()) return false;
+  const Pose2D correction = predicted_T_map_sensor.inverse() * match.T_map_sensor;
+  return correction.translation().norm() <= options_.max_correction_m &&
+         std::abs(correction.yaw()) <= options_.max_correction_rad;
+}
+
+std::size_t FrontEnd::ChooseWithOdometryPrior(const Pose2D& odometry_T_map_sensor,
+                                              const std::vector<std::optional<ScanMatchResult>>& matches,
+                                              std::size_t lowest_cost) const {
+  if (!(options_.odometry_prior_sigma_m > 0.0)) return lowest_cost;
+  const ScanMatchResult& reference = *matches[lowest_cost];
+  if (reference.points_in_map <= 3 || !(reference.final_cost > 0.0)) return lowest_cost;
+  const double residual_variance =
+      2.0 * reference.final_cost / static_cast<double>(reference.points_in_map - 3);
+  const double inverse_sigma_m = 1.0 / options_.odometry_prior_sigma_m;
+  const double inverse_sigma_rad = 1.0 / options_.odometry_prior_sigma_rad;
+  std::size_t best = lowest_cost;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    if (!matches[i].has_value()) continue;
+    const Pose2D delta = odometry_T_map_sensor.inverse() * matches[i]->T_map_sensor;
+    const double prior = 0.5 * (delta.translation().squaredNorm() * inverse_sigma_m * inverse_sigma_m +
+                                delta.yaw() * delta.yaw() * inverse_sigma_rad * inverse_sigma_rad);
+    const double score = matches[i]->final_cost / residual_variance + prior;
+    if (score < best_score) {
+      best_score = score;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
+                                                const std::optional<Pose2D>& T_odom_base) {
+  if (last_stamp_.has_value() && scan.stamp < *last_stamp_) {
+    ++stats_.out_of_order;
+    return std::nullopt;
+  }
+  FrontEndResult result;
+  result.stamp = scan.stamp;
+  const FilteredScan filtered = FilterScan(scan, options_.scan_filter);
+  result.filter = filtered.stats;
+  Accumulate(filtered.stats, &stats_.filter);
+  ++stats_.scans;
+
+  bool insertable = true;
+  if (last_stamp_.has_value() && matcher() != nullptr) {
+    const ScanToMapMatcher& map = *matcher();
+    const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
+    // Screen the predictions on the coarse levels, then refine the best one on the finest.
+    const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
+    std::size_t best = 0;
+    bool any_usable = false;
+    std::vector<std::optional<ScanMatchResult>> matches(predictions.size());
+    for (std::size_t i = 0; i < predictions.size(); ++i) {
+      const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
+      const ScanMatchResult match =
+          map.MatchLevels(filtered.points_sensor, predicted_T_map_sensor, map.levels() - 1, screen_level);
+      any_usable = any_usable || match.usable();
+      if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
+      matches[i] = match;
+      if (!result.matched || match.final_cost < result.match.final_cost) {
+        result.match = match;
+        result.matched = true;
+        best = i;
+      }
+    }
+    if (result.matched && predictions.front().source == PredictionSource::kOdometry) {
+      best = ChooseWithOdometryPrior(predictions.front().T_map_base * options_.T_base_sensor, matches, best);
+      result.match = *matches[best];
+    }
+    if (result.matched && screen_level > 0) {
+      const Pose2D predicted_T_map_sensor = predictions[best].T_map_base * options_.T_base_sensor;
+      ScanMatchResult refined = map.MatchLevels(filtered.points_sensor, result.match.T_map_sensor, 0, 0);
+      refined.iterations += result.match.iterations;
+      result.matched = AcceptMatch(refined, predicted_T_map_sensor);
+      result.match = refined;
+    }
+    if (!result.matched) ++stats_.matches_rejected;
+    // A scan whose match converged somewhere implausible stays out of the map; one that had too little map
+    // to match against (a new area) goes in at its predicted pose, or the map could never grow there.
+    insertable = result.matched || !any_usable;
+    if (result.matched && best > 0) ++stats_.alternative_predictions_won;
+    result.predicted_T_map_base = predictions[best].T_map_base;
+    result.prediction = predictions[best].source;
+    result.T_map_base = result.matched ? result.match.T_map_sensor * options_.T_base_sensor.inverse()
+                                       : result.predicted_T_map_base;
+  }
+  if (insertable && motion_filter_.ShouldInsert(scan.stamp, result.T_map_base)) {
+    Insert(filtered, result.T_map_base, &result);
+    result.inserted = true;
+    ++stats_.inserted;
+  }
+  previous_stamp_ = last_stamp_;
+  previous_T_map_base_ = last_T_map_base_;
+  last_stamp_ = scan.stamp;
+  last_T_map_base_ = result.T_map_base;
+  if (T_odom_base.has_value()) last_T_odom_base_ = T_odom_base;
+  return result;
+}
+
+}  // namespace wsdf

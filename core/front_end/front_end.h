@@ -1,0 +1,142 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/common/laser_scan.h"
+#include "core/common/pose2d.h"
+#include "core/common/sensor_time.h"
+#include "core/front_end/motion_filter.h"
+#include "core/front_end/scan_filter.h"
+#include "core/matching/hector_gn_matcher.h"
+#include "core/matching/scan_match_result.h"
+#include "core/matching/scan_to_map_matcher.h"
+#include "core/matching/wsdf_lm_matcher.h"
+#include "core/submaps/active_submaps.h"
+
+namespace wsdf {
+
+enum class FrontEndKind { kWsdfLm, kHectorGn };
+
+std::string_view ToString(FrontEndKind kind);
+/// "wsdf-lm" or "hector-gn"; false for anything else.
+bool ParseFrontEndKind(std::string_view name, FrontEndKind* kind);
+
+struct FrontEndOptions {
+  FrontEndKind kind = FrontEndKind::kWsdfLm;
+  ScanFilterOptions scan_filter;
+  WsdfLmMatcherOptions wsdf_lm;
+  HectorGnMatcherOptions hector_gn;
+  MotionFilterOptions motion_filter;
+  /// Use the odometry increment as the initial guess; else a constant-velocity prediction.
+  bool use_odometry = true;
+  /// Without odometry: predict with the last velocity (true) or assume no motion (false).
+  bool constant_velocity = true;
+  /// Also match from the constant-velocity and no-motion predictions when they differ from the primary one by
+  /// more than `alternative_min_difference_m/rad`, and keep the match with the lowest cost. This rescues
+  /// scans whose odometry is stale or jumps (the CSAIL log has both), at the price of extra matches.
+  bool try_alternative_predictions = true;
+  double alternative_min_difference_m = 0.05;
+  double alternative_min_difference_rad = 0.035;
+  /// With odometry, the choice between the predictions' matches also weighs how far each match lies from the
+  /// odometry prediction: score = cost / σ² + ½·(|Δt|²/σ_t² + Δθ²/σ_θ²), σ² the best match's residual
+  /// variance, σ_t/σ_θ these standard deviations of the odometry increment. Flat or repetitive corridors
+  /// otherwise let the no-motion prediction win on cost alone. 0 disables the prior (the lowest cost wins).
+  /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged).
+  double odometry_prior_sigma_m = 0.6;
+  double odometry_prior_sigma_rad = 0.1;
+  /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
+  double max_correction_m = 1.0;
+  double max_correction_rad = 0.6;
+  /// The sensor's pose in the robot's base frame.
+  Pose2D T_base_sensor;
+  /// Match against two overlapping active submaps instead of one ever-growing map (off by default: the
+  /// front-end-only mode; the SLAM back-end turns it on).
+  SubmapOptions submaps;
+
+  std::string Validate() const;
+};
+
+/// Where the initial guess for a scan came from.
+enum class PredictionSource { kFirstScan, kOdometry, kConstantVelocity, kPreviousPose };
+
+/// What the front-end did with one scan.
+struct FrontEndResult {
+  SensorTime stamp{};
+  Pose2D T_map_base;  ///< The estimated robot pose.
+  Pose2D predicted_T_map_base;
+  PredictionSource prediction = PredictionSource::kFirstScan;
+  /// Meaningless for the first scan (nothing to match against). When several predictions were screened on the
+  /// coarse levels, `initial_cost` is the finest level's cost where the refinement of the best one started.
+  ScanMatchResult match;
+  bool matched = false;   ///< The match was used (else the prediction was kept).
+  bool inserted = false;  ///< The scan went into the map (never after a match rejected as implausible).
+  ScanFilterStats filter;
+  /// With submaps: where the inserted scan went, and the submap it completed (empty otherwise).
+  SubmapInsertion submap_insertion;
+};
+
+/// Counters over the whole run.
+struct FrontEndStats {
+  std::size_t scans = 0;
+  std::size_t inserted = 0;
+  std::size_t matches_rejected = 0;             ///< Unusable matches or corrections beyond the limits.
+  std::size_t alternative_predictions_won = 0;  ///< Scans where an alternative prediction matched best.
+  std::size_t out_of_order = 0;                 ///< Scans older than the previous one, dropped.
+  ScanFilterStats filter;                       ///< Sums over all scans.
+};
+
+/// The real-time front-end (the facade the daemon and the tools call): filters each scan, predicts its pose
+/// from odometry (or constant velocity), matches it to the map, and inserts it when the motion filter says
+/// so. Pure computation; not thread-safe (one thread feeds it).
+class FrontEnd {
+ public:
+  explicit FrontEnd(const FrontEndOptions& options);
+
+  /// Processes one scan. `T_odom_base` is the odometry pose at the scan's stamp, if any.
+  /// Returns nullopt for a scan older than the previous one (counted in stats().out_of_order).
+  std::optional<FrontEndResult> AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base);
+
+  const FrontEndStats& stats() const { return stats_; }
+  /// The map the next scan is matched against (the older active submap when submaps are on); nullptr
+  /// before the first scan with submaps on.
+  const ScanToMapMatcher* matcher() const;
+  /// Bytes of the map pyramid (both active submaps when submaps are on).
+  std::size_t MemoryBytes() const;
+  const FrontEndOptions& options() const { return options_; }
+
+ private:
+  struct Prediction {
+    Pose2D T_map_base;
+    PredictionSource source;
+  };
+  /// The primary prediction first, then the alternatives worth trying.
+  std::vector<Prediction> Predictions(SensorTime stamp, const std::optional<Pose2D>& T_odom_base) const;
+  std::optional<Pose2D> ConstantVelocityPrediction(SensorTime stamp) const;
+  bool AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const;
+  /// The index of the match with the best cost-plus-odometry-prior score (`lowest_cost` when the prior is
+  /// off).
+  std::size_t ChooseWithOdometryPrior(const Pose2D& odometry_T_map_sensor,
+                                      const std::vector<std::optional<ScanMatchResult>>& matches,
+                                      std::size_t lowest_cost) const;
+
+  FrontEndOptions options_;
+  void Insert(const FilteredScan& filtered, const Pose2D& T_map_base, FrontEndResult* result);
+
+  std::unique_ptr<ScanToMapMatcher> matcher_;    // front-end-only mode
+  std::optional<ActiveSubmaps> active_submaps_;  // submaps mode
+  MotionFilter motion_filter_;
+  FrontEndStats stats_;
+  // State of the previous scans, for the prediction.
+  std::optional<SensorTime> last_stamp_;
+  Pose2D last_T_map_base_;
+  std::optional<Pose2D> last_T_odom_base_;
+  std::optional<SensorTime> previous_stamp_;
+  Pose2D previous_T_map_base_;
+};
+
+}  // namespace wsdf

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/common/pose2d.h"
+#include "core/matching/scan_match_result.h"
+
+namespace wsdf {
+
+/// A map pyramid with its scan matcher: the part of the front-end that differs between the WSDF +
+/// Levenberg–Marquardt pipeline and the Hector (occupancy + Gauss–Newton) baseline. Not thread-safe.
+class ScanToMapMatcher {
+ public:
+  virtual ~ScanToMapMatcher() = default;
+
+  /// Number of pyramid levels; level 0 is the finest.
+  virtual int levels() const = 0;
+  /// Matches sensor-frame points from `initial_T_map_sensor` over levels `coarsest_level` down to
+  /// `finest_level` (inclusive, coarse to fine). Costs in the result are those of `finest_level`.
+  virtual ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
+                                      const Pose2D& initial_T_map_sensor, int coarsest_level,
+                                      int finest_level) const = 0;
+  /// Matches over the whole pyramid.
+  ScanMatchResult Match(std::span<const Eigen::Vector2d> points_sensor,
+                        const Pose2D& initial_T_map_sensor) const {
+    return MatchLevels(points_sensor, initial_T_map_sensor, levels() - 1, 0);
+  }
+  /// Inserts sensor-frame points (with their measured ranges) seen from `T_map_sensor` into every level.
+  virtual void Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
+                      const Pose2D& T_map_sensor) = 0;
+  /// Bytes held by all levels of the map.
+  virtual std::size_t MemoryBytes() const = 0;
+};
+
+/// Transforms sensor-frame points into the map frame.
+inline void TransformPoints(std::span<const Eigen::Vector2d> points_sensor, const Pose2D& T_map_sensor,
+                            std::vector<Eigen::Vector2d>* points_map) {
+  points_map->resize(points_sensor.size());
+  const Eigen::Matrix2d rotation = T_map_sensor.rotation();
+  for (std::size_t i = 0; i < points_sensor.size(); ++i) {
+    (*points_map)[i] = rotation * points_sensor[i] + T_map_sensor.translation();
+  }
+}
+
+}  // namespace wsdf
