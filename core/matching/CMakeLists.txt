@@ -7,5 +7,6 @@ target_sources(wsdf_core PRIVATE
   probability_grid.cc
   scan_match_result.cc
   scan_normal_equations.cc
+  scan_to_map_matcher.cc
   wsdf_lm_matcher.cc
 )

@@ -21,22 +21,15 @@ HectorGnMatcher::HectorGnMatcher(const HectorGnMatcherOptions& options)
   assert(options.Validate().empty());
 }
 
-ScanMatchResult HectorGnMatcher::MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                                             const Pose2D& initial_T_map_sensor, int coarsest_level,
-                                             int finest_level) const {
-  assert(0 <= finest_level && finest_level <= coarsest_level && coarsest_level < levels());
-  ScanMatchResult result;
-  result.T_map_sensor = initial_T_map_sensor;
-  int iterations = 0;
-  for (int l = coarsest_level; l >= finest_level; --l) {
-    const int budget = l == 0 ? gn_options_.fine_iterations : gn_options_.coarse_iterations;
-    result = matcher_.Match(levels_[static_cast<std::size_t>(l)], points_sensor, result.T_map_sensor, budget);
-    iterations += result.iterations;
-  }
-  result.iterations = iterations;
-  result.initial_cost = ScanCost(levels_[static_cast<std::size_t>(finest_level)], points_sensor,
-                                 initial_T_map_sensor, RobustLoss{});
-  return result;
+ScanMatchResult HectorGnMatcher::MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
+                                            const Pose2D& T_map_sensor_guess) const {
+  const int budget = level == 0 ? gn_options_.fine_iterations : gn_options_.coarse_iterations;
+  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess, budget);
+}
+
+double HectorGnMatcher::LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
+                                  const Pose2D& T_map_sensor) const {
+  return ScanCost(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor, RobustLoss{});
 }
 
 void HectorGnMatcher::Insert(std::span<const Eigen::Vector2d> points_sensor,

@@ -26,9 +26,6 @@ class HectorGnMatcher final : public ScanToMapMatcher {
   explicit HectorGnMatcher(const HectorGnMatcherOptions& options);
 
   int levels() const override { return static_cast<int>(levels_.size()); }
-  ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                              const Pose2D& initial_T_map_sensor, int coarsest_level,
-                              int finest_level) const override;
   void Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
               const Pose2D& T_map_sensor) override;
   std::size_t MemoryBytes() const override;
@@ -36,6 +33,12 @@ class HectorGnMatcher final : public ScanToMapMatcher {
   const OccupancyGrid& level(int index) const { return levels_[static_cast<std::size_t>(index)]; }
   /// For loading a saved map (OccupancyGrid::RestoreCell).
   OccupancyGrid& mutable_level(int index) { return levels_[static_cast<std::size_t>(index)]; }
+
+ protected:
+  ScanMatchResult MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
+                             const Pose2D& T_map_sensor_guess) const override;
+  double LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
+                   const Pose2D& T_map_sensor) const override;
 
  private:
   std::vector<OccupancyGrid> levels_;

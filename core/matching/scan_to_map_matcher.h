@@ -20,10 +20,12 @@ class ScanToMapMatcher {
   /// Number of pyramid levels; level 0 is the finest.
   virtual int levels() const = 0;
   /// Matches sensor-frame points from `initial_T_map_sensor` over levels `coarsest_level` down to
-  /// `finest_level` (inclusive, coarse to fine). Costs in the result are those of `finest_level`.
-  virtual ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                                      const Pose2D& initial_T_map_sensor, int coarsest_level,
-                                      int finest_level) const = 0;
+  /// `finest_level` (inclusive, coarse to fine), each level starting from the one above's pose; a coarse
+  /// level that cannot match (too few points in its map yet) leaves the guess to the finer levels. Costs in
+  /// the result are those of `finest_level`; `iterations` is the sum over the levels. The one coarse-to-fine
+  /// loop of both pipelines: they differ only in MatchLevel and LevelCost.
+  ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
+                              const Pose2D& initial_T_map_sensor, int coarsest_level, int finest_level) const;
   /// Matches over the whole pyramid.
   ScanMatchResult Match(std::span<const Eigen::Vector2d> points_sensor,
                         const Pose2D& initial_T_map_sensor) const {
@@ -34,6 +36,14 @@ class ScanToMapMatcher {
                       const Pose2D& T_map_sensor) = 0;
   /// Bytes held by all levels of the map.
   virtual std::size_t MemoryBytes() const = 0;
+
+ protected:
+  /// One level's match from `T_map_sensor_guess`.
+  virtual ScanMatchResult MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
+                                     const Pose2D& T_map_sensor_guess) const = 0;
+  /// The matcher's cost of the points at `T_map_sensor` on one level.
+  virtual double LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
+                           const Pose2D& T_map_sensor) const = 0;
 };
 
 /// Transforms sensor-frame points into the map frame.

@@ -21,24 +21,14 @@ WsdfLmMatcher::WsdfLmMatcher(const WsdfLmMatcherOptions& options)
   assert(options.Validate().empty());
 }
 
-ScanMatchResult WsdfLmMatcher::MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                                           const Pose2D& initial_T_map_sensor, int coarsest_level,
-                                           int finest_level) const {
-  assert(0 <= finest_level && finest_level <= coarsest_level && coarsest_level < levels());
-  ScanMatchResult result;
-  result.T_map_sensor = initial_T_map_sensor;
-  int iterations = 0;
-  for (int l = coarsest_level; l >= finest_level; --l) {
-    const ScanMatchResult level_result =
-        matcher_.Match(levels_[static_cast<std::size_t>(l)], points_sensor, result.T_map_sensor);
-    iterations += level_result.iterations;
-    // A coarse level that cannot match (too little map yet) leaves the guess to the finer levels.
-    if (level_result.usable() || l == finest_level) result = level_result;
-  }
-  result.iterations = iterations;
-  result.initial_cost =
-      ScanCost(levels_[static_cast<std::size_t>(finest_level)], points_sensor, initial_T_map_sensor, loss_);
-  return result;
+ScanMatchResult WsdfLmMatcher::MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
+                                          const Pose2D& T_map_sensor_guess) const {
+  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess);
+}
+
+double WsdfLmMatcher::LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
+                                const Pose2D& T_map_sensor) const {
+  return ScanCost(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor, loss_);
 }
 
 void WsdfLmMatcher::Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,

@@ -26,9 +26,6 @@ class WsdfLmMatcher final : public ScanToMapMatcher {
   explicit WsdfLmMatcher(const WsdfLmMatcherOptions& options);
 
   int levels() const override { return static_cast<int>(levels_.size()); }
-  ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                              const Pose2D& initial_T_map_sensor, int coarsest_level,
-                              int finest_level) const override;
   void Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
               const Pose2D& T_map_sensor) override;
   std::size_t MemoryBytes() const override;
@@ -39,6 +36,12 @@ class WsdfLmMatcher final : public ScanToMapMatcher {
   WsdfMap& mutable_level(int index) { return levels_[static_cast<std::size_t>(index)]; }
   /// Statistics of the last insertion into the finest level.
   const WsdfIntegrationStats& last_integration() const { return last_integration_; }
+
+ protected:
+  ScanMatchResult MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
+                             const Pose2D& T_map_sensor_guess) const override;
+  double LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
+                   const Pose2D& T_map_sensor) const override;
 
  private:
   std::vector<WsdfMap> levels_;

@@ -2,4 +2,6 @@ wsdf_add_gtest(NAME core_common_tests
   SOURCES
     clock_mapper_test.cc
     pose2d_test.cc
+    clock_mapper_test.cc
+    pose2d_test.cc
   LIBS wsdf_core)

@@ -3,4 +3,7 @@ wsdf_add_gtest(NAME core_front_end_tests
     front_end_test.cc
     motion_filter_test.cc
     scan_filter_test.cc
+    front_end_test.cc
+    motion_filter_test.cc
+    scan_filter_test.cc
   LIBS wsdf_core)

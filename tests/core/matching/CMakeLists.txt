@@ -3,6 +3,9 @@ wsdf_add_gtest(NAME core_matching_tests
     gauss_newton_scan_matcher_test.cc
     levenberg_marquardt_scan_matcher_test.cc
     scan_normal_equations_test.cc
+    gauss_newton_scan_matcher_test.cc
+    levenberg_marquardt_scan_matcher_test.cc
+    scan_normal_equations_test.cc
     branch_and_bound_scan_matcher_test.cc
     precomputation_grid_stack_test.cc
     probability_grid_test.cc
