@@ -21,7 +21,7 @@ bool Convert(const YAML::Node& node, T* value) {
 }  // namespace
 
 YamlFields::YamlFields(const YAML::Node& node, std::string path, std::vector<std::string>* errors)
-    : node_(node), path_(std::move(path)), errors_(errors) {
+    : node_(node), path_(std::move(path)), errors_(errors), errors_at_start_(errors->size()) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     errors_->push_back((path_.empty() ? std::string("the document") : path_) + ": expected a mapping");
     node_ = YAML::Node();

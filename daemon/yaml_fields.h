@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,6 +35,16 @@ class YamlFields {
 
   /// Records an error for each key of the mapping that no Read/Child asked for.
   void Finish();
+  /// Finish(), then — only when this section read without errors — the options' own `Validate()`: its
+  /// message, if any, is recorded under this section's key path (`live_view.port must be in [1, 65535]`).
+  template <typename Options>
+  void FinishAndValidate(const Options& options) {
+    Finish();
+    if (errors_->size() != errors_at_start_) return;
+    if (const std::string error = options.Validate(); !error.empty()) {
+      errors_->push_back(path_.empty() ? error : path_ + "." + error);
+    }
+  }
 
   const std::string& path() const { return path_; }
 
@@ -44,6 +55,7 @@ class YamlFields {
   YAML::Node node_;
   std::string path_;
   std::vector<std::string>* errors_;
+  std::size_t errors_at_start_;
   std::set<std::string> used_;
 };
 

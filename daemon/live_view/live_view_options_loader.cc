@@ -18,12 +18,7 @@ std::vector<std::string> LoadLiveViewOptions(const YAML::Node& node, const std::
   fields.Read("map_max_cells", &options->map_max_cells);
   fields.Read("max_trajectory_poses", &options->max_trajectory_poses);
   fields.Read("status_period_s", &options->status_period_s);
-  fields.Finish();
-  if (errors.empty()) {
-    if (const std::string error = options->Validate(); !error.empty()) {
-      errors.push_back(key_path.empty() ? error : key_path + "." + error);
-    }
-  }
+  fields.FinishAndValidate(*options);
   return errors;
 }
 

@@ -38,12 +38,7 @@ std::vector<std::string> LoadPoseServerOptions(const YAML::Node& node, const std
   fields.Read("max_request_line_bytes", &options->max_request_line_bytes);
   fields.Read("max_client_buffer_bytes", &options->max_client_buffer_bytes);
   fields.Read("max_subscribe_rate_hz", &options->max_subscribe_rate_hz);
-  fields.Finish();
-  if (errors.empty()) {
-    if (const std::string error = options->Validate(); !error.empty()) {
-      errors.push_back(key_path.empty() ? error : key_path + "." + error);
-    }
-  }
+  fields.FinishAndValidate(*options);
   return errors;
 }
 
