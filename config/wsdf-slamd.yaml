@@ -4,8 +4,14 @@
 
 state:
   directory: /var/lib/wsdf-slam  # maps and trajectories go here only (systemd StateDirectory=wsdf-slam)
-  final_map_name: last           # saved at SIGTERM/SIGINT as last.pgm/.yaml/.png and last.tum
+  final_map_name: last           # saved at SIGTERM/SIGINT as last.pgm/.yaml/.png, last.tum (and last.wsdfstate)
   save_on_exit: true
+  save_state: true               # every save (SIGTERM, save_map NAME) also writes NAME.wsdfstate: the whole
+                                 # SLAM state (submaps, pose graph), atomically; what load_state reads
+  load_state: ""                 # a map NAME (never a path): load NAME.wsdfstate from `directory` at start
+                                 # and run in localisation mode (the map is never written; save_map refused);
+                                 # a missing/bad file stops the daemon before READY (exit 1). "" = map afresh.
+                                 # Also `wsdf-slamd --load-state NAME`.
 
 lidar:                           # RoboSense LiDAR over UDP
   model: rs16                    # rs16 | helios16p

@@ -6,8 +6,8 @@
 #include "core/clock_mapper.h"
 #include "core/front_end.h"
 #include "daemon/config/can_config.h"
-#include "daemon/runtime/sensor_to_scan_options.h"
 #include "daemon/live_view/live_view_options.h"
+#include "daemon/runtime/sensor_to_scan_options.h"
 #include "daemon/server/pose_server_options.h"
 #include "drivers/robosense/robosense_driver.h"
 #include "drivers/robosense/udp_packet_source.h"
@@ -70,6 +70,16 @@ struct StateConfig {
   std::string final_map_name = "last";
   /// Save the map at shutdown.
   bool save_on_exit = true;
+  /// Every map save (shutdown, save_map) also writes the whole SLAM state as <name>.wsdfstate: the file a
+  /// restart loads with `load_state`.
+  bool save_state = true;
+  /// Not empty: at start, load <load_state>.wsdfstate from `directory` (a name, never a path) and run in
+  /// localisation mode against it (the map is never written). A missing or bad file is an error before
+  /// READY (exit code 2).
+  std::string load_state;
+
+  /// The file a save under `name` writes the state to, and the file `load_state` names.
+  static std::string StateFileName(const std::string& name) { return name + ".wsdfstate"; }
 };
 
 /// The whole configuration of wsdf-slamd (config/wsdf-slamd.yaml documents every key). Value type.

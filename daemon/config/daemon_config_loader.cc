@@ -51,6 +51,10 @@ void ReadState(YamlFields fields, StateConfig* state) {
   if (!std::regex_match(state->final_map_name, std::regex("[A-Za-z0-9_-]{1,64}")))
     fields.Error("final_map_name", "expected 1 to 64 of [A-Za-z0-9_-]");
   fields.Read("save_on_exit", &state->save_on_exit);
+  fields.Read("save_state", &state->save_state);
+  fields.Read("load_state", &state->load_state);
+  if (!state->load_state.empty() && !std::regex_match(state->load_state, std::regex("[A-Za-z0-9_-]{1,64}")))
+    fields.Error("load_state", "expected a map name of 1 to 64 [A-Za-z0-9_-] (never a path), or \"\"");
   fields.Finish();
 }
 
@@ -274,7 +278,8 @@ std::optional<DaemonConfig> LoadDaemonConfig(const std::filesystem::path& path,
 std::string DescribeDaemonConfig(const DaemonConfig& c) {
   std::ostringstream out;
   out << "state: {directory: " << c.state.directory.string() << ", final_map_name: " << c.state.final_map_name
-      << ", save_on_exit: " << c.state.save_on_exit << "}\n";
+      << ", save_on_exit: " << c.state.save_on_exit << ", save_state: " << c.state.save_state
+      << ", load_state: \"" << c.state.load_state << "\"}\n";
   out << "lidar: {model: " << (c.lidar.model == robosense::RoboSenseModel::kRs16 ? "rs16" : "helios16p")
       << ", bind_address: " << c.udp.bind_address << ", msop_port: " << c.lidar.msop_port
       << ", difop_port: " << c.lidar.difop_port

@@ -1,6 +1,7 @@
 // wsdf-slamd: live RoboSense LiDAR + CAN odometry in, poses out (see config/wsdf-slamd.yaml,
 // systemd/wsdf-slamd.service and docs/PROTOCOL.md).
 #include <cstdio>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,11 +18,19 @@
 #include "daemon/version/build_info.h"
 
 int main(int argc, char** argv) {
-  std::string config_path = "/etc/wsdf-slam/wsdf-slamd.yaml", state_dir;
+  std::string config_path = "/etc/wsdf-slam/wsdf-slamd.yaml", state_dir, load_state;
   bool check_config = false;
   CLI::App app{"wsdf-slamd: 2D LiDAR SLAM daemon (RoboSense over UDP, odometry over CAN, poses on a socket)"};
   app.add_option("--config", config_path, "Configuration file")->capture_default_str();
   app.add_option("--state-dir", state_dir, "Overrides state.directory (maps and trajectories)");
+  app.add_option(
+         "--load-state", load_state,
+         "Overrides state.load_state: localise in the saved map NAME.wsdfstate of the state directory")
+      ->check([](const std::string& name) {
+        return std::regex_match(name, std::regex("[A-Za-z0-9_-]{1,64}"))
+                   ? std::string()
+                   : std::string("expected a map name of 1 to 64 [A-Za-z0-9_-], never a path");
+      });
   app.set_version_flag("--version", wsdf::VersionLine("wsdf-slamd"));
   app.add_flag("--check-config", check_config, "Check the configuration, print the effective values, exit");
   CLI11_PARSE(app, argc, argv);
@@ -33,6 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!state_dir.empty()) config->state.directory = state_dir;
+  if (!load_state.empty()) config->state.load_state = load_state;
   if (check_config) {
     std::printf("%s\n", wsdf::DescribeDaemonConfig(*config).c_str());
     return 0;
@@ -42,6 +52,10 @@ int main(int argc, char** argv) {
   for (std::string line; std::getline(effective, line);) logger->info("config: {}", line);
   wsdf::runtime::Supervisor::BlockTerminationSignals();
   wsdf::runtime::Pipeline pipeline(*config, logger);
+  if (const std::string error = pipeline.LoadState(); !error.empty()) {  // before any socket opens
+    logger->critical("cannot start: {}", error);
+    return 1;
+  }
   const auto server = wsdf::daemon::PoseServer::Create(pipeline.io(), config->pose_server, &pipeline);
   pipeline.SetPoseListener([server](const wsdf::daemon::PoseMessage& pose) { server->PublishPose(pose); });
   pipeline.AddStatusSection("pose_server", [server] { return server->CountersJson(); });

@@ -8,6 +8,7 @@ target_sources(wsdf_runtime_lib PRIVATE
   can_input.cc
   daemon_logging.cc
   latency_recorder.cc
+  localisation_mode.cc
   odometry_wait_buffer.cc
   pipeline.cc
   process_cpu_meter.cc

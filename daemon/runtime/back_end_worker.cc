@@ -10,6 +10,7 @@
 #include "core/submaps/composite_map_image.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/map_writer.h"
+#include "daemon/state/slam_state_file.h"
 
 namespace wsdf::runtime {
 namespace {
@@ -172,6 +173,7 @@ void BackEndWorker::Save(const SaveRequest& request) {
   daemon::ServiceReply reply =
       SaveMapFiles(options_.state_directory, request.name, OptimisedTrajectory(request.T_user_map),
                    RenderMap(request.T_user_map));
+  if (reply.ok && options_.save_state) SaveState(request, &reply);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   stats_.last_save_ms.store(ms);
@@ -183,6 +185,44 @@ void BackEndWorker::Save(const SaveRequest& request) {
     reply.details["loop_closures"] = slam_.stats().loop_closures_accepted;
   }
   request.done(std::move(reply));
+}
+
+SlamState BackEndWorker::ExportState(const Pose2D& T_user_map) const {
+  SlamState state;
+  state.front_end = front_end_options_;
+  slam_.ExportState(&state);
+  for (SlamStateSubmap& submap : state.submaps) submap.T_global_submap = T_user_map * submap.T_global_submap;
+  for (SlamStateNode& node : state.nodes) node.T_global_base = T_user_map * node.T_global_base;
+  state.T_global_local = T_user_map * state.T_global_local;
+  if (finished_) return state;
+  // Submaps finish in id order: the finished ones are ids 0 .. kept-1.
+  std::size_t kept = 0;
+  while (kept < state.submaps.size() && kept < finished_submaps_.size() &&
+         state.submaps[kept].submap == finished_submaps_[kept])
+    ++kept;
+  state.submaps.resize(kept);
+  std::erase_if(state.constraints, [kept](const PoseGraphConstraint& c) {
+    return c.kind != ConstraintKind::kOdometry && static_cast<std::size_t>(c.submap.value) >= kept;
+  });
+  return state;
+}
+
+void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* reply) const {
+  const SlamState state = ExportState(request.T_user_map);
+  if (state.submaps.empty()) {
+    reply->details["state_file"] = nullptr;  // Nothing to localise against yet.
+    return;
+  }
+  const std::string file = request.name + ".wsdfstate";
+  std::string error;
+  if (!SaveSlamStateFile(options_.state_directory / file, state, &error)) {
+    *reply = daemon::ServiceReply{false, "state not saved: " + error, {}};
+    return;
+  }
+  reply->details["files"].push_back(file);
+  reply->details["state_file"] = file;
+  reply->details["state_submaps"] = state.submaps.size();
+  reply->details["state_nodes"] = state.nodes.size();
 }
 
 daemon::ServiceReply BackEndWorker::SaveMapFiles(const std::filesystem::path& directory,

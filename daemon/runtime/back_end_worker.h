@@ -14,10 +14,12 @@
 
 #include <Eigen/Core>
 
+#include "core/front_end.h"
 #include "core/map_image.h"
 #include "core/pose2d.h"
 #include "core/sensor_time.h"
 #include "core/slam/slam_back_end.h"
+#include "core/slam/slam_state.h"
 #include "core/stamped_pose2d.h"
 #include "core/submaps/submap.h"
 #include "daemon/runtime/bounded_queue.h"
@@ -45,6 +47,8 @@ struct BackEndWorkerOptions {
   double map_resolution_m = 0.05;
   /// Where maps go (the state directory only).
   std::filesystem::path state_directory;
+  /// Every save also writes the whole SLAM state, `<name>.wsdfstate` (daemon/state/ format, atomically).
+  bool save_state = true;
 };
 
 /// Counters of BackEndWorker; readable from any thread.
@@ -75,7 +79,8 @@ struct BackEndStats {
 /// Memory: finished submaps hold the map; a node's scan points are kept only until a finished submap holds
 /// them; the trajectory keeps one pose per scan. Saves (on request and at shutdown) render the finished
 /// submaps at their optimised poses plus the recent scans, and write map PGM + YAML + PNG and the TUM
-/// trajectory (every scan, at its node's optimised pose) atomically into the state directory.
+/// trajectory (every scan, at its node's optimised pose) atomically into the state directory, and with
+/// `save_state` the SLAM state (`<name>.wsdfstate`, the file a restart loads for localisation mode).
 class BackEndWorker {
  public:
   explicit BackEndWorker(const BackEndWorkerOptions& options);
@@ -83,6 +88,8 @@ class BackEndWorker {
   BackEndWorker(const BackEndWorker&) = delete;
   BackEndWorker& operator=(const BackEndWorker&) = delete;
 
+  /// The front-end's options, saved in the state file (the map shape). Before Start().
+  void SetFrontEndOptions(const FrontEndOptions& options) { front_end_options_ = options; }
   void Start();
   /// Queues a scan from the front-end (never blocks; see BackEndWorkerOptions::queue_capacity).
   void Submit(BackEndScan&& scan) { scans_.Push(std::move(scan)); }
@@ -101,6 +108,11 @@ class BackEndWorker {
 
   const QueueCounters& queue_counters() const { return scans_.counters(); }
   const BackEndStats& stats() const { return stats_; }
+
+  /// The state a save writes: after the final optimisation every submap (the front-end has stopped);
+  /// before it only the finished submaps (the front-end still writes the active ones) and the constraints
+  /// to them. In the map frame re-anchored by `T_user_map` (set_pose), as the map picture. Worker thread.
+  SlamState ExportState(const Pose2D& T_user_map) const;
 
   /// Writes `<dir>/<name>.pgm/.yaml/.png` and `<name>.tum`. Pure I/O helper.
   static daemon::ServiceReply SaveMapFiles(const std::filesystem::path& directory, const std::string& name,
@@ -131,10 +143,13 @@ class BackEndWorker {
   void Finish();
   void PublishCounters();
   void Save(const SaveRequest& request);
+  /// Adds `<name>.wsdfstate` to a successful reply of SaveMapFiles (or turns it into a failure).
+  void SaveState(const SaveRequest& request, daemon::ServiceReply* reply) const;
   std::vector<StampedPose2D> OptimisedTrajectory(const Pose2D& T_user_map) const;
   MapImage RenderMap(const Pose2D& T_user_map) const;
 
   BackEndWorkerOptions options_;
+  FrontEndOptions front_end_options_;
   BoundedQueue<BackEndScan> scans_;
   BoundedQueue<SaveRequest> saves_;
   std::thread thread_;

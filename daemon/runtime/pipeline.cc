@@ -63,7 +63,7 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
       sensor_queue_(static_cast<std::size_t>(config.runtime.sensor_queue_capacity), DropPolicy::kDropOldest),
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
                                      SlamBackEndOptions{}, config.front_end.wsdf_lm.map.resolution_m,
-                                     config.state.directory}),
+                                     config.state.directory, config.state.save_state}),
       odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
       rates_(std::make_unique<RateState>()) {}
 
@@ -71,8 +71,23 @@ Pipeline::~Pipeline() {
   if (started_) Stop();
 }
 
+std::string Pipeline::LoadState() {
+  if (config_.state.load_state.empty() || localisation_) return "";
+  // Before any socket: a daemon told to localise in a map that cannot be loaded must not start (nor map
+  // afresh and later save over the name it was given).
+  const std::filesystem::path file =
+      config_.state.directory / StateConfig::StateFileName(config_.state.load_state);
+  std::string error;
+  localisation_ = LocalisationMode::Load(file, config_.front_end, LocaliserOptions{}, &error);
+  if (!localisation_) return "state.load_state: " + error;
+  logger_->info("localisation mode: {} loaded ({} submaps, {} nodes); the map is never written",
+                file.string(), localisation_->map().submaps.size(), localisation_->map().nodes.size());
+  return "";
+}
+
 std::string Pipeline::Start() {
   start_time_ = SteadyClock::now();
+  if (std::string error = LoadState(); !error.empty()) return error;
   std::optional<robosense::RoboSenseCalibration> calibration;
   if (!config_.lidar.calibration_file.empty()) {
     robosense::AngleFileResult file = robosense::LoadAngleFile(config_.lidar.calibration_file);
@@ -137,7 +152,8 @@ std::string Pipeline::Start() {
     if (std::string error = LockAllMemory(); !error.empty())
       logger_->warn("{}; memory stays pageable (allow it with LimitMEMLOCK=infinity)", error);
   }
-  back_end_.Start();
+  back_end_.SetFrontEndOptions(front_end_->options());
+  if (!localisation_) back_end_.Start();
   front_end_thread_ = std::thread([this] { RunFrontEnd(); });
   rates_->work.emplace(io_.get_executor());
   io_heartbeat_ns_.store(SteadyNs(SteadyClock::now()));
@@ -217,6 +233,7 @@ void Pipeline::RunFrontEnd() {
     const auto timeout =
         odometry_wait_.empty() ? std::chrono::milliseconds(100) : std::chrono::milliseconds(5);
     if (sensor_queue_.PopFor(&event, timeout)) {
+      if (event.kind == SensorEvent::Kind::kLidar) event.popped_at = SteadyClock::now();
       ProcessEvent(event);
       events_processed_.fetch_add(1, std::memory_order_release);
     } else if (sensor_queue_.closed() && sensor_queue_.size() == 0) {
@@ -246,7 +263,15 @@ void Pipeline::ReleaseWaitingFrames(bool flush) {
 }
 
 void Pipeline::ProjectFrame(const SensorEvent& event) {
-  if (sensor_to_scan_->AddLidarFrame(event.lidar, &projected_)) ProcessScan(projected_, event.completed_at);
+  const auto released = SteadyClock::now();
+  const auto ms = [](SteadyClock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+  };
+  queue_time_.Add(ms(event.popped_at - event.completed_at));
+  odometry_wait_time_.Add(ms(released - event.popped_at));
+  const bool made = sensor_to_scan_->AddLidarFrame(event.lidar, &projected_);
+  projection_time_.Add(ms(SteadyClock::now() - released));
+  if (made) ProcessScan(projected_, event.completed_at);
 }
 
 void Pipeline::ProcessEvent(SensorEvent& event) {
@@ -274,6 +299,10 @@ void Pipeline::ProcessEvent(SensorEvent& event) {
 }
 
 void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point completed_at) {
+  if (localisation_) {
+    LocaliseScan(scan, completed_at);
+    return;
+  }
   const auto t0 = SteadyClock::now();
   const std::optional<FrontEndResult> result = front_end_->AddScan(scan.scan, scan.T_odom_base);
   const auto t1 = SteadyClock::now();
@@ -281,14 +310,8 @@ void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point co
   if (!result) return;
   if (!scan.T_odom_base) lidar_only_scans_.fetch_add(1, std::memory_order_relaxed);
   Publish(*result, scan);
-  latency_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - completed_at).count());
-  scans_.fetch_add(1, std::memory_order_relaxed);
-  last_scan_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
-  if (scan_observer_) {
-    if (const std::optional<daemon::PoseMessage> pose = LatestPose()) {
-      scan_observer_(ScanObservation{*pose, scan.scan, result->inserted});
-    }
-  }
+  publish_time_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - t1).count());
+  AfterPublish(scan, completed_at, result->inserted);
   BackEndScan item;
   item.stamp = scan.scan.stamp;
   item.T_local_base = result->T_map_base;
@@ -304,6 +327,32 @@ void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point co
   back_end_.Submit(std::move(item));
 }
 
+void Pipeline::AfterPublish(const ProjectedScan& scan, SteadyClock::time_point completed_at, bool inserted) {
+  latency_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - completed_at).count());
+  scans_.fetch_add(1, std::memory_order_relaxed);
+  last_scan_steady_ns_.store(SteadyNs(SteadyClock::now()), std::memory_order_relaxed);
+  if (scan_observer_) {
+    if (const std::optional<daemon::PoseMessage> pose = LatestPose())
+      scan_observer_(ScanObservation{*pose, scan.scan, inserted});
+  }
+}
+
+void Pipeline::LocaliseScan(const ProjectedScan& scan, SteadyClock::time_point completed_at) {
+  const auto t0 = SteadyClock::now();
+  const LocalisedPose localised = localisation_->AddScan(scan.scan, scan.T_odom_base);
+  const auto t1 = SteadyClock::now();
+  front_end_time_.Add(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  if (!scan.T_odom_base) lidar_only_scans_.fetch_add(1, std::memory_order_relaxed);
+  daemon::PoseMessage message;
+  message.state = localised.state;
+  message.match_score = localised.result.score;
+  // The Localiser estimates no covariance: the "unknown" one, whatever the state (docs/PROTOCOL.md).
+  message.covariance = {kUnknownVariance, 0, 0, 0, kUnknownVariance, 0, 0, 0, kUnknownVariance};
+  Emit(&message, localised.result.T_global_base, localised.result.T_global_base, scan);
+  publish_time_.Add(std::chrono::duration<double, std::milli>(SteadyClock::now() - t1).count());
+  AfterPublish(scan, completed_at, false);
+}
+
 daemon::TrackingState Pipeline::StateFor(const FrontEndResult& result) {
   if (relocalised_pending_.exchange(false)) return daemon::TrackingState::kRelocalised;
   if (result.prediction == PredictionSource::kFirstScan) return daemon::TrackingState::kInitialising;
@@ -312,10 +361,6 @@ daemon::TrackingState Pipeline::StateFor(const FrontEndResult& result) {
 
 void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) {
   daemon::PoseMessage message;
-  message.sensor_stamp_ns = scan.scan.stamp.time_since_epoch().count();
-  message.host_stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                              std::chrono::system_clock::now().time_since_epoch())
-                              .count();
   message.state = StateFor(result);
   if (result.matched) {
     for (int r = 0; r < 3; ++r)
@@ -326,28 +371,41 @@ void Pipeline::Publish(const FrontEndResult& result, const ProjectedScan& scan) 
   } else {
     message.covariance = {kUnknownVariance, 0, 0, 0, kUnknownVariance, 0, 0, 0, kUnknownVariance};
   }
+  // Map-frame pose = the back-end's latest correction × the front-end's pose (a short lock there).
+  const Pose2D T_global_base = back_end_.T_global_local() * result.T_map_base;
+  Pose2D T_user_map;
   {
-    // Map-frame pose = the back-end's latest correction × the front-end's pose (a short lock there).
-    const Pose2D T_global_local = back_end_.T_global_local();
     std::lock_guard lock(mutex_);
-    const Pose2D T_map_base = T_user_map_ * T_global_local * result.T_map_base;
-    message.seq = ++seq_;
-    message.x_m = T_map_base.x();
-    message.y_m = T_map_base.y();
-    message.yaw_rad = T_map_base.yaw();
-    if (scan.T_odom_base) {
-      const Pose2D T_map_odom = T_map_base * scan.T_odom_base->inverse();
-      message.odom_x_m = T_map_odom.x();
-      message.odom_y_m = T_map_odom.y();
-      message.odom_yaw_rad = T_map_odom.yaw();
-    }
-    latest_pose_ = message;
-    latest_T_map_base_ = T_global_local * result.T_map_base;
+    T_user_map = T_user_map_;
+  }
+  Emit(&message, T_user_map * T_global_base, T_global_base, scan);
+}
+
+void Pipeline::Emit(daemon::PoseMessage* message, const Pose2D& T_map_base,
+                    const Pose2D& T_map_base_unanchored, const ProjectedScan& scan) {
+  message->sensor_stamp_ns = scan.scan.stamp.time_since_epoch().count();
+  message->host_stamp_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+  message->x_m = T_map_base.x();
+  message->y_m = T_map_base.y();
+  message->yaw_rad = T_map_base.yaw();
+  if (scan.T_odom_base) {
+    const Pose2D T_map_odom = T_map_base * scan.T_odom_base->inverse();
+    message->odom_x_m = T_map_odom.x();
+    message->odom_y_m = T_map_odom.y();
+    message->odom_yaw_rad = T_map_odom.yaw();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    message->seq = ++seq_;
+    latest_pose_ = *message;
+    latest_T_map_base_ = T_map_base_unanchored;
     front_end_stats_ = front_end_->stats();
     sensor_to_scan_stats_ = sensor_to_scan_->stats();
     if (const can::CanDecoderStats* decoder = sensor_to_scan_->decoder_stats()) can_decoder_stats_ = *decoder;
   }
-  if (pose_listener_) pose_listener_(message);
+  if (pose_listener_) pose_listener_(*message);
 }
 
 bool Pipeline::Stop() {
@@ -368,7 +426,10 @@ bool Pipeline::Stop() {
   // iteration and time budget); the final save sees the result.
   back_end_.Close();
   bool saved = true;
-  if (config_.state.save_on_exit) {
+  if (localisation_) {
+    logger_->info("localisation mode: the loaded map is never written; nothing saved");
+    back_end_.StopAndDrain();
+  } else if (config_.state.save_on_exit) {
     std::promise<daemon::ServiceReply> reply;
     Pose2D T_user_map;
     {
@@ -471,6 +532,12 @@ nlohmann::json Pipeline::Status() const {
   }
   status["state"] = pose ? std::string(daemon::ToString(pose->state)) : std::string("initialising");
   status["mode"] = ModeName();
+  status["slam_mode"] = localisation_ ? "localisation" : "mapping";
+  if (localisation_) {
+    nlohmann::json localisation = localisation_->StatusJson();
+    localisation["state_file"] = StateConfig::StateFileName(config_.state.load_state);
+    status["localisation"] = localisation;
+  }
   status["uptime_s"] = std::chrono::duration<double>(SteadyClock::now() - start_time_).count();
   status["lidar"] = {{"frames", lidar_frames_.load()},
                      {"rate_hz", lidar_rate_hz_.load()},
@@ -556,6 +623,15 @@ nlohmann::json Pipeline::Status() const {
                        {"p50_ms", latency.p50_ms},
                        {"p99_ms", latency.p99_ms},
                        {"max_ms", latency.max_ms}};
+  const auto part = [](const LatencyRecorder& recorder) {
+    const LatencySummary summary = recorder.Summary();
+    return nlohmann::json{{"p50", summary.p50_ms}, {"p99", summary.p99_ms}, {"max", summary.max_ms}};
+  };
+  status["latency"]["breakdown_ms"] = {{"queue", part(queue_time_)},
+                                       {"odometry_wait", part(odometry_wait_time_)},
+                                       {"projection", part(projection_time_)},
+                                       {"match", part(front_end_time_)},
+                                       {"publish", part(publish_time_)}};
   const BackEndStats& be = back_end_.stats();
   const Pose2D T_map_local = back_end_.T_global_local();
   status["back_end"] = {
@@ -602,6 +678,13 @@ std::string Pipeline::StatusLine() const {
 }
 
 void Pipeline::SaveMap(const std::string& name, daemon::ReplyCallback done) {
+  if (localisation_) {
+    done(daemon::ServiceReply{
+        false,
+        "save_map refused: localisation mode, the loaded map (state.load_state) is never written",
+        {}});
+    return;
+  }
   Pose2D T_user_map;
   {
     std::lock_guard lock(mutex_);
@@ -611,12 +694,23 @@ void Pipeline::SaveMap(const std::string& name, daemon::ReplyCallback done) {
 }
 
 void Pipeline::Relocalise(daemon::ReplyCallback done) {
-  done(daemon::ServiceReply{false, "relocalisation not available: no saved map loaded", {}});
+  if (!localisation_) {
+    done(daemon::ServiceReply{
+        false, "relocalisation not available: no saved map loaded (state.load_state)", {}});
+    return;
+  }
+  localisation_->RequestRelocalise();
+  done(daemon::ServiceReply{true, "", {{"accepted", true}}});
 }
 
 void Pipeline::SetPose(double x_m, double y_m, double yaw_rad, daemon::ReplyCallback done) {
   if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(yaw_rad)) {
     done(daemon::ServiceReply{false, "set_pose: x, y and yaw must be finite numbers", {}});
+    return;
+  }
+  if (localisation_) {  // A prior for the Localiser, in the loaded map's frame.
+    localisation_->RequestSetPose(Pose2D(x_m, y_m, yaw_rad));
+    done(daemon::ServiceReply{true, "", {{"x", x_m}, {"y", y_m}, {"yaw", yaw_rad}}});
     return;
   }
   {

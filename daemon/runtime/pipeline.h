@@ -26,6 +26,7 @@
 #include "daemon/runtime/bounded_queue.h"
 #include "daemon/runtime/can_input.h"
 #include "daemon/runtime/latency_recorder.h"
+#include "daemon/runtime/localisation_mode.h"
 #include "daemon/runtime/odometry_wait_buffer.h"
 #include "daemon/runtime/rate_limited_logger.h"
 #include "daemon/runtime/scan_observation.h"
@@ -52,6 +53,10 @@ struct PipelineHealth {
 /// (SCHED_FIFO when permitted: time ordering → SensorToScan → FrontEnd → pose), and the back-end worker.
 /// Queues: sensor events → front-end (drop oldest), front-end → back-end (drop oldest), saves (refused when
 /// full). Implements DaemonService for the pose server. Start/Stop from one (the supervising) thread.
+/// With state.load_state the daemon runs in localisation mode: Start() loads the saved state before any
+/// socket opens, every scan goes through LocalisationMode (core Localiser against the frozen submaps)
+/// instead of the front-end and the back-end, and nothing is saved (save_map is refused, Stop writes
+/// nothing): the loaded map is never written.
 class Pipeline : public daemon::DaemonService {
  public:
   using PoseListener = std::function<void(const daemon::PoseMessage&)>;
@@ -76,7 +81,11 @@ class Pipeline : public daemon::DaemonService {
     status_sections_.emplace_back(std::move(key), std::move(provider));
   }
 
-  /// Opens the sockets and starts the threads; an error message (nothing started) on failure.
+  /// With state.load_state: loads the saved state (localisation mode); an error message (which file, what
+  /// is wrong) on failure. Call before opening any server; Start() calls it when it was not.
+  std::string LoadState();
+  /// Loads the saved state (LoadState), opens the sockets and starts the threads; an error message
+  /// (nothing started) on failure.
   std::string Start();
   /// Stops the inputs, drains the queues through the front-end and back-end, saves the final map (when
   /// configured), stops the io_context and joins every thread. Returns false when the final save failed.
@@ -111,6 +120,15 @@ class Pipeline : public daemon::DaemonService {
   bool WaitsForOdometry() const;
   void ProcessScan(const ProjectedScan& scan, std::chrono::steady_clock::time_point completed_at);
   void Publish(const FrontEndResult& result, const ProjectedScan& scan);
+  /// Localisation mode: the scan through the Localiser, its pose published.
+  void LocaliseScan(const ProjectedScan& scan, std::chrono::steady_clock::time_point completed_at);
+  /// Stamps, numbers and stores `message` with the pose T_map_base (and the odometry correction), then
+  /// hands it to the pose listener. `T_map_base_unanchored` is before the set_pose re-anchoring.
+  void Emit(daemon::PoseMessage* message, const Pose2D& T_map_base, const Pose2D& T_map_base_unanchored,
+            const ProjectedScan& scan);
+  /// After a scan was published: latency, counters, the scan observer.
+  void AfterPublish(const ProjectedScan& scan, std::chrono::steady_clock::time_point completed_at,
+                    bool inserted);
   daemon::TrackingState StateFor(const FrontEndResult& result);
   std::string ModeName() const;
   static double SecondsSince(const std::atomic<std::int64_t>& steady_ns);
@@ -147,6 +165,7 @@ class Pipeline : public daemon::DaemonService {
   // Front-end thread state.
   std::unique_ptr<SensorToScan> sensor_to_scan_;
   std::unique_ptr<FrontEnd> front_end_;
+  std::unique_ptr<LocalisationMode> localisation_;  // Set by Start() with state.load_state; then fixed.
   TimeOrderingStage lidar_order_;
   TimeOrderingStage can_order_{TimeOrderingStage::EqualStamps::kAccept};
   ProjectedScan projected_;
@@ -182,6 +201,12 @@ class Pipeline : public daemon::DaemonService {
   std::atomic<double> cpu_since_start_{0.0};
   LatencyRecorder latency_;
   LatencyRecorder front_end_time_;
+  // The latency's parts (status latency.breakdown_ms): frame completed → taken from the sensor queue →
+  // released by the odometry wait → projected → matched (front_end_time_) → published to the listener.
+  LatencyRecorder queue_time_;
+  LatencyRecorder odometry_wait_time_;
+  LatencyRecorder projection_time_;
+  LatencyRecorder publish_time_;
   mutable std::mutex mutex_;  // Guards the members below.
   std::optional<daemon::PoseMessage> latest_pose_;
   std::optional<Pose2D> latest_T_map_base_;  // front-end map frame

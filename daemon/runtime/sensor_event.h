@@ -16,6 +16,8 @@ struct SensorEvent {
   can::CanFrame can;  ///< kCan.
   /// kLidar: when the datagram that completed the frame was received (the latency's start).
   std::chrono::steady_clock::time_point completed_at{};
+  /// kLidar: when the front-end thread took it from the queue (the latency breakdown: queue vs wait).
+  std::chrono::steady_clock::time_point popped_at{};
 };
 
 }  // namespace wsdf::runtime

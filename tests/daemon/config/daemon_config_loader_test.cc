@@ -51,6 +51,8 @@ TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(shipped->pose_server.tcp_port, defaults.pose_server.tcp_port);
   EXPECT_EQ(shipped->pose_server.max_clients, defaults.pose_server.max_clients);
   EXPECT_EQ(shipped->state.final_map_name, defaults.state.final_map_name);
+  EXPECT_EQ(shipped->state.save_state, defaults.state.save_state);
+  EXPECT_EQ(shipped->state.load_state, defaults.state.load_state);
   EXPECT_EQ(shipped->live_view.enabled, defaults.live_view.enabled);
   EXPECT_EQ(shipped->live_view.bind_address, defaults.live_view.bind_address);
   EXPECT_EQ(shipped->live_view.port, defaults.live_view.port);
@@ -112,6 +114,9 @@ TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
       {"projection: {mode: sideways}", "projection.mode"},
       {"projection: {z_min_m: 3.0, z_max_m: 1.0}", "projection:"},
       {"state: {final_map_name: ../etc}", "state.final_map_name"},
+      {"state: {load_state: /var/lib/x.wsdfstate}", "state.load_state"},
+      {"state: {load_state: last.wsdfstate}", "state.load_state"},
+      {"state: {save_state: sometimes}", "state.save_state"},
       {"can: {silent_timeout_s: -1}", "can.silent_timeout_s"},
       {"can: {config_file: missing.yaml}", "can.config_file"},
       {"can: {stamp_clock: gps}", "can.stamp_clock"},

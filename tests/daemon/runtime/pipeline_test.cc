@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <thread>
 
@@ -17,6 +18,7 @@
 #include <spdlog/sinks/null_sink.h>
 
 #include "daemon/config/daemon_config_loader.h"
+#include "daemon/state/slam_state_file.h"
 #include "tests/daemon/runtime/loopback_sender.h"
 #include "tests/daemon/runtime/test_recording.h"
 
@@ -33,10 +35,10 @@ class PipelineTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  DaemonConfig Config(bool can_enabled, bool lidar_clock = false) {
+  DaemonConfig Config(bool can_enabled, bool lidar_clock = false, const std::string& load_state = "") {
     const std::string yaml =
-        "state: {directory: " + (dir_ / "state").string() +
-        "}\n"
+        "state: {directory: " + (dir_ / "state").string() + ", load_state: '" + load_state +
+        "'}\n"
         "lidar: {bind_address: 127.0.0.1, msop_port: " +
         std::to_string(test::TestPort(0)) + ", difop_port: " + std::to_string(test::TestPort(1)) +
         (lidar_clock ? ", time_source: packet" : "") +
@@ -45,6 +47,10 @@ class PipelineTest : public ::testing::Test {
         "can: {enabled: " +
         (can_enabled ? "true" : "false") + ", config_file: " + WSDF_SOURCE_DIR +
         "/config/can/example.yaml, interface: 'unix:" + (dir_ / "can.sock").string() + "'" +
+        // Silence is judged by wall clock: generous, so that a slow build (-O0 + ASan, ~10-20x slower)
+        // that works off its queue long after the last CAN frame still sees the bus as delivering. The
+        // silent-bus test sends no CAN frame at all, which is silent whatever the timeout.
+        ", silent_timeout_s: 600.0" +
         (lidar_clock ? ", stamp_clock: lidar, clock_fit: {min_span_s: 0.2}" : "") +
         "}\n"
         "runtime: {front_end_priority: 0, lock_memory: false}\n";
@@ -121,7 +127,7 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   const daemon::ServiceReply relocalise =
       Call([&](daemon::ReplyCallback done) { pipeline.Relocalise(done); });
   EXPECT_FALSE(relocalise.ok);
-  EXPECT_EQ(relocalise.error, "relocalisation not available: no saved map loaded");
+  EXPECT_EQ(relocalise.error, "relocalisation not available: no saved map loaded (state.load_state)");
   EXPECT_TRUE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(10.0, -5.0, 1.0, done); }).ok);
   const daemon::ServiceReply saved = Call([&](daemon::ReplyCallback done) { pipeline.SaveMap("lab", done); });
   ASSERT_TRUE(saved.ok) << saved.error;
@@ -131,12 +137,71 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
   EXPECT_TRUE(pipeline.Stop());
   EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
+  // ... and the whole SLAM state beside it, a file that loads.
+  SlamState state;
+  std::string error;
+  ASSERT_TRUE(LoadSlamStateFile(dir_ / "state" / "last.wsdfstate", FrontEndOptions{}, &state, &error))
+      << error;
+  EXPECT_GE(state.submaps.size(), 1u);
+  EXPECT_EQ(state.nodes.size(), status["front_end"]["inserted"].get<std::size_t>());
   // Stop ran the back-end's final optimisation before the final save.
   const nlohmann::json after = pipeline.Status()["back_end"];
   EXPECT_TRUE(after["final_optimization_done"].get<bool>()) << after.dump(2);
   EXPECT_GE(after["optimizations"].get<int>(), 1) << after.dump(2);
   EXPECT_GE(after["submaps"].get<int>(), 1) << after.dump(2);
   EXPECT_EQ(after["nodes"], status["front_end"]["inserted"]) << after.dump(2);
+}
+
+std::string FileBytes(const std::filesystem::path& path) {
+  std::string bytes(static_cast<std::size_t>(std::filesystem::file_size(path)), '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return in ? bytes : std::string();
+}
+
+TEST_F(PipelineTest, SavedStateIsLoadedForLocalisationAndNeverWritten) {
+  {
+    Pipeline mapping(Config(true), Logger());
+    ASSERT_EQ(mapping.Start(), "");
+    SendRecording(mapping, true);
+    ASSERT_TRUE(mapping.Stop());
+  }
+  const std::filesystem::path file = dir_ / "state" / "last.wsdfstate";
+  const std::string bytes = FileBytes(file);
+  ASSERT_FALSE(bytes.empty());
+  const auto written = std::filesystem::last_write_time(file);
+  Pipeline pipeline(Config(true, false, "last"), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  SendRecording(pipeline, true);
+  const nlohmann::json status = pipeline.Status();
+  std::printf("%s\n", status["localisation"].dump().c_str());
+  EXPECT_EQ(status["slam_mode"], "localisation") << status.dump(2);
+  EXPECT_EQ(status["localisation"]["scans"], status["projection"]["scans"]) << status.dump(2);
+  EXPECT_EQ(status["mode"], "lidar_and_can") << status.dump(2);
+  // The same recording against its own map: found by the whole-map search (no set_pose), then tracked.
+  EXPECT_GE(status["localisation"]["found"].get<int>(), 1) << status.dump(2);
+  EXPECT_GE(2 * status["localisation"]["tracked"].get<int>(), status["localisation"]["scans"].get<int>());
+  const daemon::ServiceReply save = Call([&](daemon::ReplyCallback done) { pipeline.SaveMap("last", done); });
+  EXPECT_FALSE(save.ok);
+  EXPECT_TRUE(Call([&](daemon::ReplyCallback done) { pipeline.Relocalise(done); }).ok);
+  EXPECT_TRUE(Call([&](daemon::ReplyCallback done) { pipeline.SetPose(0.0, 0.0, 0.0, done); }).ok);
+  EXPECT_EQ(pipeline.Status()["localisation"]["relocalise_requests"], 1);
+  EXPECT_TRUE(pipeline.Stop());
+  EXPECT_EQ(FileBytes(file), bytes);
+  EXPECT_EQ(std::filesystem::last_write_time(file), written);
+}
+
+TEST_F(PipelineTest, ABadStateFileIsRefusedBeforeAnySocketOpens) {
+  std::filesystem::create_directories(dir_ / "state");
+  std::ofstream(dir_ / "state" / "cut.wsdfstate", std::ios::binary) << "WSDFSTAT\x01";
+  Pipeline cut(Config(true, false, "cut"), Logger());
+  const std::string error = cut.LoadState();
+  EXPECT_NE(error.find("state.load_state:"), std::string::npos) << error;
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+  EXPECT_EQ(cut.Start(), error);
+  EXPECT_EQ(cut.msop_port(), 0);  // no socket was opened
+  Pipeline absent(Config(true, false, "absent"), Logger());
+  EXPECT_NE(absent.LoadState().find("absent.wsdfstate: cannot open"), std::string::npos);
 }
 
 TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {

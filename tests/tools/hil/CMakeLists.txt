@@ -21,3 +21,5 @@ wsdf_add_hil_test(CanSilentTenSeconds can_silent 120)
 wsdf_add_hil_test(Kill9DuringSave kill9_during_save 180)
 wsdf_add_hil_test(Helios16pCapture helios 60)
 wsdf_add_hil_test(ReplayToVcan vcan 30)
+# Issue 8 life cycle: SIGTERM saves the state; a restart with --load-state localises in it (map unchanged).
+wsdf_add_hil_test(SigtermSavesStateRestartLocalises state_restart 300 --speed 2)

@@ -6,6 +6,7 @@ Usage: hil.py SCENARIO --build BUILD_DIR --source SOURCE_DIR [--recording DIR]
 Each scenario starts its own daemon (free loopback ports, a temporary state directory and unix sockets) and
 prints what it measured. Exit 0 = pass, 1 = fail, 77 = skipped (a prerequisite is genuinely missing)."""
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -18,6 +19,8 @@ import sys
 import tempfile
 import threading
 import time
+import struct
+import zlib
 
 SKIP = 77
 
@@ -79,10 +82,11 @@ class Daemon:
         self.log = open(os.path.join(work, name + ".log"), "w")
         self.process = None
 
-    def start(self):
-        self.process = subprocess.Popen(
-            [os.path.join(self.args.build, "daemon/main/wsdf-slamd"), "--config", self.config],
-            stdout=self.log, stderr=subprocess.STDOUT)
+    def command(self, extra_args=()):
+        return [os.path.join(self.args.build, "daemon/main/wsdf-slamd"), "--config", self.config] + list(extra_args)
+
+    def start(self, extra_args=()):
+        self.process = subprocess.Popen(self.command(extra_args), stdout=self.log, stderr=subprocess.STDOUT)
         deadline = time.time() + 20
         while time.time() < deadline:
             check(self.process.poll() is None, "wsdf-slamd exited at start: see " + self.log.name)
@@ -254,6 +258,24 @@ def check_map_files(state, name):
     return len(poses)
 
 
+def check_state_file(path):
+    """A state file as daemon/state/slam_state_codec.h frames it: "WSDFSTAT" | version u32 | payload length
+    u64 | payload | CRC-32 (zlib) of everything before. Returns (version, payload bytes)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    check(len(data) >= 24 and data[:8] == b"WSDFSTAT", path + " is not a wsdf-slam state file")
+    version, length = struct.unpack("<IQ", data[8:20])
+    check(len(data) == 20 + length + 4, "%s is truncated or has trailing bytes (%d bytes, payload %d)"
+          % (path, len(data), length))
+    check(struct.unpack("<I", data[-4:])[0] == zlib.crc32(data[:-4]), path + ": checksum mismatch")
+    return version, length
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
 def status(daemon):
     client = Client(daemon.pose_socket)
     try:
@@ -279,7 +301,8 @@ def wait_idle(daemon, seconds=1.0, timeout=60):
     """Waits until the front-end has worked off its queue (the scan count stops growing)."""
     previous, end = -1, time.time() + timeout
     while time.time() < end:
-        scans = status(daemon)["front_end"]["scans"]
+        st = status(daemon)
+        scans = st["localisation"]["scans"] if "localisation" in st else st["front_end"]["scans"]
         if scans == previous:
             return scans
         previous = scans
@@ -555,18 +578,114 @@ def scenario_kill9_during_save(args, work):
                 reply = client.request({"request": "save_map", "name": "keep"}, "SAVE_MAP", 30)
                 check(reply.get("class") == "SAVE_MAP", "save_map failed: %r" % reply)
             before = check_map_files(daemon.state, "keep")
+            state_before = check_state_file(os.path.join(daemon.state, "keep.wsdfstate"))
             client.send({"request": "save_map", "name": "keep"})
             time.sleep(delay_s)
             daemon.process.kill()
             daemon.process.wait()
             client.close()
             after = check_map_files(daemon.state, "keep")
-            expected = {n + e for n in ("keep", "last") for e in (".pgm", ".yaml", ".png", ".tum")}
+            # The state file is whole (the previous one or the new one), never a torn write.
+            state_after = check_state_file(os.path.join(daemon.state, "keep.wsdfstate"))
+            expected = {n + e for n in ("keep", "last") for e in (".pgm", ".yaml", ".png", ".tum", ".wsdfstate")}
             leftovers = sorted(set(os.listdir(daemon.state)) - expected)  # A killed save's temporary files.
-            print("kill -9 %.3f s into a save: keep.tum %d poses before, %d after; other files %s"
-                  % (delay_s, before, after, leftovers))
+            print("kill -9 %.3f s into a save: keep.tum %d poses before, %d after; keep.wsdfstate payload %d"
+                  " bytes before, %d after; other files %s"
+                  % (delay_s, before, after, state_before[1], state_after[1], leftovers))
         finally:
             daemon.kill()
+
+
+# Localisation mode on the map of the same excerpt vs that map's own (optimised) trajectory, per scan
+# (measured: see docs/BENCHMARKS.md 8.5).
+RESTART_MAX_M, RESTART_MAX_DEG = 0.1, 2.0
+
+
+def poses_vs_tum(poses, tum_path):
+    """The subscriber's poses in `states` against a TUM trajectory on common stamps: (n, max m, max deg)."""
+    theirs = read_tum(tum_path)
+    n, max_m, max_deg = 0, 0.0, 0.0
+    for _, message in poses:
+        t = round(message["sensor_stamp_s"], 4)
+        if message["state"] not in ("tracking", "relocalised") or t not in theirs:
+            continue
+        x, y, yaw = theirs[t]
+        n += 1
+        max_m = max(max_m, math.hypot(message["x"] - x, message["y"] - y))
+        d = (message["yaw"] - yaw + math.pi) % (2 * math.pi) - math.pi
+        max_deg = max(max_deg, abs(math.degrees(d)))
+    return n, max_m, max_deg
+
+
+def scenario_state_restart(args, work):
+    """Issue 8 life cycle: map an excerpt, SIGTERM saves the whole state (last.wsdfstate); a restart with
+    --load-state last localises the same excerpt against it (relocalising by itself, no set_pose), its poses
+    agree with the first run's saved trajectory, and the state file's bytes are unchanged. A truncated and a
+    missing state file stop the daemon before it serves (exit code non-zero, the reason in the log)."""
+    pcap, candump = synthesise(args, work, 55, 55, "restart")
+    mapper = Daemon(args, work, name="mapping").start()
+    try:
+        replay(args, mapper, pcap, candump, args.speed)
+        wait_idle(mapper, 0.5)
+        check(mapper.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
+    finally:
+        mapper.kill()
+    saved = final_save(mapper)
+    print("final save after SIGTERM: %s" % saved)
+    state_file = os.path.join(mapper.state, "last.wsdfstate")
+    check(saved is not None and saved.get("state_file") == "last.wsdfstate", "no state file in the final save")
+    version, payload = check_state_file(state_file)
+    digest, mtimes = sha256(state_file), {n: os.stat(os.path.join(mapper.state, n)).st_mtime_ns
+                                          for n in os.listdir(mapper.state)}
+    print("last.wsdfstate: format %d, %d bytes of payload, %d submaps, %d nodes"
+          % (version, payload, saved["state_submaps"], saved["state_nodes"]))
+
+    localiser = Daemon(args, work, name="localisation")
+    localiser.start(["--load-state", "last"])
+    try:
+        subscriber = Subscriber(localiser.pose_socket)
+        subscriber.start()
+        out = replay(args, localiser, pcap, candump, args.speed)
+        wait_idle(localiser, 0.5)
+        st = status(localiser)
+        subscriber.stop()
+        client = Client(localiser.pose_socket)
+        try:
+            refused = client.request({"request": "save_map", "name": "last"}, "SAVE_MAP")
+        finally:
+            client.close()
+        check(localiser.stop() == 0, "wsdf-slamd (localisation) did not exit 0 after SIGTERM")
+    finally:
+        localiser.kill()
+    states = {}
+    for _, message in subscriber.poses:
+        states[message["state"]] = states.get(message["state"], 0) + 1
+    n, max_m, max_deg = poses_vs_tum(subscriber.poses, os.path.join(mapper.state, "last.tum"))
+    first = next((i for i, (_, m) in enumerate(subscriber.poses) if m["state"] == "relocalised"), -1)
+    print("localisation: %d poses, states %s, first relocalised at pose %d, status %s, drops %s"
+          % (len(subscriber.poses), states, first, json.dumps(st["localisation"]), drops(st, out)))
+    print("localised vs the map's trajectory: %d common stamps, max difference %.4f m, %.3f deg (bound %.2f m,"
+          " %.1f deg)" % (n, max_m, max_deg, RESTART_MAX_M, RESTART_MAX_DEG))
+    check(st["slam_mode"] == "localisation", "not in localisation mode: %s" % st["slam_mode"])
+    check(refused.get("class") == "ERROR", "save_map was not refused in localisation mode: %r" % refused)
+    check(states.get("relocalised", 0) >= 1 and states.get("tracking", 0) >= 0.5 * len(subscriber.poses),
+          "the daemon did not relocalise and track: %s" % states)
+    check(n >= 0.5 * len(subscriber.poses), "only %d localised poses share a stamp with the map" % n)
+    check(max_m <= RESTART_MAX_M and max_deg <= RESTART_MAX_DEG,
+          "localised poses differ from the map's trajectory by up to %.3f m / %.2f deg" % (max_m, max_deg))
+    check(sha256(state_file) == digest, "the loaded state file was changed")
+    check({n: os.stat(os.path.join(mapper.state, n)).st_mtime_ns for n in os.listdir(mapper.state)} == mtimes,
+          "localisation mode wrote into the state directory")
+
+    # A bad state file: the daemon refuses to start, before the pose socket opens.
+    with open(state_file, "rb") as f, open(os.path.join(mapper.state, "cut.wsdfstate"), "wb") as g:
+        g.write(f.read()[: payload // 2])
+    for name, reason in (("cut", "truncated"), ("absent", "cannot")):
+        bad = Daemon(args, work, name="bad-" + name)
+        result = subprocess.run(bad.command(["--load-state", name]), capture_output=True, text=True, timeout=60)
+        print("--load-state %s: exit %d: %s" % (name, result.returncode, result.stderr.strip().splitlines()[-1]))
+        check(result.returncode != 0 and reason in result.stderr, "a %s state file was not refused" % name)
+        check(not os.path.exists(bad.pose_socket), "the pose socket opened with a %s state file" % name)
 
 
 def scenario_helios(args, work):
@@ -608,7 +727,7 @@ def scenario_vcan(args, work):
 
 SCENARIOS = {"csail": scenario_csail, "excerpt_1x": scenario_excerpt_1x, "can_silent": scenario_can_silent,
              "kill9_during_save": scenario_kill9_during_save, "helios": scenario_helios, "vcan": scenario_vcan,
-             "parity": scenario_parity}
+             "parity": scenario_parity, "state_restart": scenario_state_restart}
 
 
 def main():
