@@ -47,6 +47,9 @@ struct RuntimeConfig {
   int back_end_queue_capacity = 4096;
   /// SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal scheduling.
   int front_end_priority = 50;
+  /// Nice value of the back-end worker thread, 0..19 (0 = the process's): its loop-closure searches yield
+  /// the CPU to the front-end and io threads when the cores are busy.
+  int back_end_nice = 10;
   /// mlockall(MCL_CURRENT | MCL_FUTURE) at start (when permitted).
   bool lock_memory = true;
   /// A status line is logged this often, seconds.

@@ -198,6 +198,8 @@ void ReadRuntime(YamlFields fields, RuntimeConfig* r) {
   CheckRange(&fields, "sensor_queue_capacity", r->sensor_queue_capacity, 2, 100000);
   fields.Read("back_end_queue_capacity", &r->back_end_queue_capacity);
   CheckRange(&fields, "back_end_queue_capacity", r->back_end_queue_capacity, 2, 100000);
+  fields.Read("back_end_nice", &r->back_end_nice);
+  CheckRange(&fields, "back_end_nice", r->back_end_nice, 0, 19);
   fields.Read("front_end_priority", &r->front_end_priority);
   CheckRange(&fields, "front_end_priority", r->front_end_priority, 0, 99);
   fields.Read("lock_memory", &r->lock_memory);
@@ -307,6 +309,7 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", lock_memory: " << c.runtime.lock_memory
       << ", sensor_queue_capacity: " << c.runtime.sensor_queue_capacity
       << ", back_end_queue_capacity: " << c.runtime.back_end_queue_capacity
+      << ", back_end_nice: " << c.runtime.back_end_nice
       << ", lidar_silent_timeout_s: " << c.runtime.lidar_silent_timeout_s << "}";
   return out.str();
 }

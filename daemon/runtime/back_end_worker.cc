@@ -10,6 +10,7 @@
 #include "core/submaps/composite_map_image.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/map_writer.h"
+#include "daemon/runtime/realtime_setup.h"
 #include "daemon/state/slam_state_file.h"
 
 namespace wsdf::runtime {
@@ -62,6 +63,9 @@ void BackEndWorker::StopAndDrain() {
 }
 
 void BackEndWorker::Run() {
+  // Status shows the nice value in effect (0 when it could not be set; the worker runs on regardless).
+  if (options_.nice > 0 && LowerCurrentThreadPriority(options_.nice).empty())
+    stats_.nice.store(options_.nice);
   BackEndScan scan;
   SaveRequest save;
   for (;;) {

@@ -47,6 +47,10 @@ struct BackEndWorkerOptions {
   double map_resolution_m = 0.05;
   /// Where maps go (the state directory only).
   std::filesystem::path state_directory;
+  /// Nice value of the worker thread (0..19; 0 = as the process): the loop-closure searches and
+  /// optimisations yield the CPU to the front-end and io threads under contention (latency,
+  /// docs/BENCHMARKS.md 8.5). A SCHED_FIFO front-end preempts it anyway.
+  int nice = 10;
   /// Every save also writes the whole SLAM state, `<name>.wsdfstate` (daemon/state/ format, atomically).
   bool save_state = true;
 };
@@ -70,6 +74,7 @@ struct BackEndStats {
   std::atomic<std::uint64_t> maps_saved{0};
   std::atomic<std::uint64_t> save_failures{0};
   std::atomic<double> last_save_ms{0.0};
+  std::atomic<int> nice{0};  ///< The worker thread's nice value in effect.
 };
 
 /// The back-end thread: the SLAM back-end (core SlamBackEnd: scan and submap nodes, branch-and-bound loop

@@ -63,7 +63,8 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
       sensor_queue_(static_cast<std::size_t>(config.runtime.sensor_queue_capacity), DropPolicy::kDropOldest),
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
                                      SlamBackEndOptions{}, config.front_end.wsdf_lm.map.resolution_m,
-                                     config.state.directory, config.state.save_state}),
+                                     config.state.directory, config.runtime.back_end_nice,
+                                     config.state.save_state}),
       odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
       rates_(std::make_unique<RateState>()) {}
 
@@ -653,7 +654,8 @@ nlohmann::json Pipeline::Status() const {
       {"T_map_local", {{"x", T_map_local.x()}, {"y", T_map_local.y()}, {"yaw", T_map_local.yaw()}}},
       {"maps_saved", be.maps_saved.load()},
       {"save_failures", be.save_failures.load()},
-      {"last_save_ms", be.last_save_ms.load()}};
+      {"last_save_ms", be.last_save_ms.load()},
+      {"thread_nice", be.nice.load()}};
   status["cpu"] = {{"recent_fraction_of_one_core", cpu_recent_.load()},
                    {"since_start_fraction_of_one_core", cpu_since_start_.load()}};
   status["log_messages_suppressed"] = input_errors_.suppressed_total();

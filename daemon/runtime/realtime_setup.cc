@@ -3,6 +3,8 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -15,6 +17,12 @@ std::string MakeCurrentThreadRealtime(int priority) {
   const int result = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
   if (result != 0)
     return std::string("SCHED_FIFO priority ") + std::to_string(priority) + ": " + std::strerror(result);
+  return "";
+}
+
+std::string LowerCurrentThreadPriority(int nice) {
+  if (setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), nice) != 0)
+    return std::string("nice ") + std::to_string(nice) + ": " + std::strerror(errno);
   return "";
 }
 

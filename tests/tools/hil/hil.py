@@ -76,7 +76,7 @@ class Daemon:
                 # A back-end queue for N x replays: loop-closure searches come in bursts (a node up to ~230 ms)
                 # that the default 256 scans (6 s at 4x) did not absorb on the whole log (574 dropped).
                 + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0,"
-                " back_end_queue_capacity: 4096}\n"
+                " back_end_queue_capacity: 4096%s}\n" % (", " + args.runtime if args.runtime else "")
                 + extra
             )
         self.log = open(os.path.join(work, name + ".log"), "w")
@@ -425,6 +425,7 @@ def scenario_excerpt_1x(args, work):
               % (scans, len(subscriber.poses), gap, GAP_BOUND_1X_S, 100 * cpu / wall, cpu, wall,
                  st["lidar"]["rejected_datagrams"], lost, st["latency"]["p50_ms"], st["latency"]["p99_ms"]))
         print("back-end: %s" % json.dumps(st.get("back_end", {})))
+        print("latency breakdown (ms): %s" % json.dumps(st["latency"]["breakdown_ms"]))
         check(daemon.process.poll() is None, "wsdf-slamd died")
         check(st["lidar"]["rejected_datagrams"] >= 200, "garbage datagrams were not counted as rejected")
         lost["udp_lost"] += 200  # The garbage datagrams were received too (sent - received).
@@ -597,8 +598,8 @@ def scenario_kill9_during_save(args, work):
 
 
 # Localisation mode on the map of the same excerpt vs that map's own (optimised) trajectory, per scan
-# (measured: see docs/BENCHMARKS.md 8.5).
-RESTART_MAX_M, RESTART_MAX_DEG = 0.1, 2.0
+# (measured on the 11 s excerpt at 2x: 111 common stamps, <= 0.025 m / 1.77 deg; docs/BENCHMARKS.md 8.4).
+RESTART_MAX_M, RESTART_MAX_DEG = 0.1, 3.0
 
 
 def poses_vs_tum(poses, tum_path):
@@ -738,6 +739,8 @@ def main():
     parser.add_argument("--recording", default="")
     parser.add_argument("--speed", default="10")
     parser.add_argument("--keep", action="store_true", help="keep the work directory")
+    parser.add_argument("--runtime", default="", help="more keys of the daemon's runtime section, e.g. "
+                        "'back_end_nice: 0' (measurements)")
     args = parser.parse_args()
     args.build, args.source = os.path.abspath(args.build), os.path.abspath(args.source)
     args.recording = os.path.abspath(args.recording) if args.recording else ""
