@@ -567,8 +567,9 @@ def scenario_can_silent(args, work):
 
 
 def scenario_kill9_during_save(args, work):
-    """kill -9 while save_map rewrites a map leaves the previous map intact (valid files)."""
-    pcap, candump = synthesise(args, work, 55, 60, "k")
+    """kill -9 while save_map rewrites a map leaves the previous map intact (valid files). 150 scans (~310
+    rotations): enough for finished submaps, so that every save also writes keep.wsdfstate."""
+    pcap, candump = synthesise(args, work, 55, 150, "k")
     for attempt, delay_s in enumerate((0.0, 0.002, 0.01, 0.05)):
         daemon = Daemon(args, work, name="slamd%d" % attempt).start()
         try:
