@@ -69,7 +69,7 @@ class Daemon:
                 # The synthesiser carries the CARMEN ranges on rings 7 and 8 (the -1/+1 deg lasers); the
                 # default height band tracks far worse on it (excerpt: 0.28 m / 6.8 deg vs 0.039 m / 1.5 deg
                 # on the relations), so the HIL runs select those rings, as the runtime's own tests do.
-                + "projection: {mode: ring_selection, rings: [7, 8]}\n"
+                + "projection: {mode: ring_selection, rings: [7, 8]%s}\n" % (", " + args.projection if args.projection else "")
                 + can_section
                 + "pose_server: {unix_socket_path: %s, tcp_enabled: false}\n" % self.pose_socket
                 # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
@@ -740,6 +740,7 @@ def main():
     parser.add_argument("--recording", default="")
     parser.add_argument("--speed", default="10")
     parser.add_argument("--keep", action="store_true", help="keep the work directory")
+    parser.add_argument("--projection", default="", help="more keys of the daemon's projection section")
     parser.add_argument("--runtime", default="", help="more keys of the daemon's runtime section, e.g. "
                         "'back_end_nice: 0' (measurements)")
     args = parser.parse_args()
