@@ -213,10 +213,7 @@ SlamState BackEndWorker::ExportState(const Pose2D& T_user_map) const {
 
 void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* reply) const {
   const SlamState state = ExportState(request.T_user_map);
-  if (state.submaps.empty()) {
-    reply->details["state_file"] = nullptr;  // Nothing to localise against yet.
-    return;
-  }
+  if (state.submaps.empty()) return;  // Nothing to localise against yet: no state file (and no field).
   const std::string file = request.name + ".wsdfstate";
   std::string error;
   if (!SaveSlamStateFile(options_.state_directory / file, state, &error)) {

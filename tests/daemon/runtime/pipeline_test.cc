@@ -135,6 +135,9 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   EXPECT_TRUE(saved.details.contains("submaps")) << saved.details.dump();
   for (const char* file : {"lab.pgm", "lab.yaml", "lab.png", "lab.tum"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
+  // While mapping the state holds the finished submaps only: written (and named) once there is one.
+  EXPECT_EQ(saved.details.contains("state_file"), std::filesystem::exists(dir_ / "state" / "lab.wsdfstate"))
+      << saved.details.dump();
   EXPECT_TRUE(pipeline.Stop());
   EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
   // ... and the whole SLAM state beside it, a file that loads.
