@@ -599,7 +599,8 @@ def scenario_kill9_during_save(args, work):
 
 
 # Localisation mode on the map of the same excerpt vs that map's own (optimised) trajectory, per scan
-# (measured on the 11 s excerpt at 2x: 111 common stamps, <= 0.025 m / 1.77 deg; docs/BENCHMARKS.md 8.4).
+# (measured on the 11 s excerpt at 2x, 111 common stamps: <= 0.025 m / 1.77 deg and 0.021 m / 1.16 deg in two
+# runs; docs/BENCHMARKS.md 8.4).
 RESTART_MAX_M, RESTART_MAX_DEG = 0.1, 3.0
 
 
