@@ -4,8 +4,14 @@
 
 state:
   directory: /var/lib/wsdf-slam  # maps and trajectories go here only (systemd StateDirectory=wsdf-slam)
-  final_map_name: last           # saved at SIGTERM/SIGINT as last.pgm/.yaml/.png and last.tum
+  final_map_name: last           # saved at SIGTERM/SIGINT as last.pgm/.yaml/.png, last.tum (and last.wsdfstate)
   save_on_exit: true
+  save_state: true               # every save (SIGTERM, save_map NAME) also writes NAME.wsdfstate: the whole
+                                 # SLAM state (submaps, pose graph), atomically; what load_state reads
+  load_state: ""                 # a map NAME (never a path): load NAME.wsdfstate from `directory` at start
+                                 # and run in localisation mode (the map is never written; save_map refused);
+                                 # a missing/bad file stops the daemon before READY (exit 1). "" = map afresh.
+                                 # Also `wsdf-slamd --load-state NAME`.
 
 lidar:                           # RoboSense LiDAR over UDP
   model: rs16                    # rs16 | helios16p
@@ -90,6 +96,8 @@ live_view:                       # daemon/live_view: Foxglove WebSocket + the ma
 runtime:
   sensor_queue_capacity: 2048    # LiDAR + CAN events to the front-end (~1.5 s at 1x); full: oldest dropped
   back_end_queue_capacity: 4096  # scans to the back-end; full: oldest dropped (counted)
+  back_end_nice: 10              # nice value of the back-end thread, 0..19 (0 = as the process): its loop
+                                 # closures yield the CPU to the front-end under contention (latency)
   front_end_priority: 50         # SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal
   lock_memory: true              # mlockall when permitted (LimitMEMLOCK=infinity)
   status_interval_s: 60.0        # a status line in the log this often

@@ -47,6 +47,9 @@ struct RuntimeConfig {
   int back_end_queue_capacity = 4096;
   /// SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal scheduling.
   int front_end_priority = 50;
+  /// Nice value of the back-end worker thread, 0..19 (0 = the process's): its loop-closure searches yield
+  /// the CPU to the front-end and io threads when the cores are busy.
+  int back_end_nice = 10;
   /// mlockall(MCL_CURRENT | MCL_FUTURE) at start (when permitted).
   bool lock_memory = true;
   /// A status line is logged this often, seconds.
@@ -70,6 +73,16 @@ struct StateConfig {
   std::string final_map_name = "last";
   /// Save the map at shutdown.
   bool save_on_exit = true;
+  /// Every map save (shutdown, save_map) also writes the whole SLAM state as <name>.wsdfstate: the file a
+  /// restart loads with `load_state`.
+  bool save_state = true;
+  /// Not empty: at start, load <load_state>.wsdfstate from `directory` (a name, never a path) and run in
+  /// localisation mode against it (the map is never written). A missing or bad file is an error before
+  /// READY (exit code 2).
+  std::string load_state;
+
+  /// The file a save under `name` writes the state to, and the file `load_state` names.
+  static std::string StateFileName(const std::string& name) { return name + ".wsdfstate"; }
 };
 
 /// The whole configuration of wsdf-slamd (config/wsdf-slamd.yaml documents every key). Value type.

@@ -51,6 +51,10 @@ void ReadState(YamlFields fields, StateConfig* state) {
   if (!std::regex_match(state->final_map_name, std::regex("[A-Za-z0-9_-]{1,64}")))
     fields.Error("final_map_name", "expected 1 to 64 of [A-Za-z0-9_-]");
   fields.Read("save_on_exit", &state->save_on_exit);
+  fields.Read("save_state", &state->save_state);
+  fields.Read("load_state", &state->load_state);
+  if (!state->load_state.empty() && !std::regex_match(state->load_state, std::regex("[A-Za-z0-9_-]{1,64}")))
+    fields.Error("load_state", "expected a map name of 1 to 64 [A-Za-z0-9_-] (never a path), or \"\"");
   fields.Finish();
 }
 
@@ -194,6 +198,8 @@ void ReadRuntime(YamlFields fields, RuntimeConfig* r) {
   CheckRange(&fields, "sensor_queue_capacity", r->sensor_queue_capacity, 2, 100000);
   fields.Read("back_end_queue_capacity", &r->back_end_queue_capacity);
   CheckRange(&fields, "back_end_queue_capacity", r->back_end_queue_capacity, 2, 100000);
+  fields.Read("back_end_nice", &r->back_end_nice);
+  CheckRange(&fields, "back_end_nice", r->back_end_nice, 0, 19);
   fields.Read("front_end_priority", &r->front_end_priority);
   CheckRange(&fields, "front_end_priority", r->front_end_priority, 0, 99);
   fields.Read("lock_memory", &r->lock_memory);
@@ -274,7 +280,8 @@ std::optional<DaemonConfig> LoadDaemonConfig(const std::filesystem::path& path,
 std::string DescribeDaemonConfig(const DaemonConfig& c) {
   std::ostringstream out;
   out << "state: {directory: " << c.state.directory.string() << ", final_map_name: " << c.state.final_map_name
-      << ", save_on_exit: " << c.state.save_on_exit << "}\n";
+      << ", save_on_exit: " << c.state.save_on_exit << ", save_state: " << c.state.save_state
+      << ", load_state: \"" << c.state.load_state << "\"}\n";
   out << "lidar: {model: " << (c.lidar.model == robosense::RoboSenseModel::kRs16 ? "rs16" : "helios16p")
       << ", bind_address: " << c.udp.bind_address << ", msop_port: " << c.lidar.msop_port
       << ", difop_port: " << c.lidar.difop_port
@@ -302,6 +309,7 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", lock_memory: " << c.runtime.lock_memory
       << ", sensor_queue_capacity: " << c.runtime.sensor_queue_capacity
       << ", back_end_queue_capacity: " << c.runtime.back_end_queue_capacity
+      << ", back_end_nice: " << c.runtime.back_end_nice
       << ", lidar_silent_timeout_s: " << c.runtime.lidar_silent_timeout_s << "}";
   return out.str();
 }
