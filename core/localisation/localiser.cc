@@ -140,6 +140,12 @@ Localiser::Match Localiser::Relocalise(std::span<const Eigen::Vector2d> points_s
   const Pose2D& T_base_sensor = map_.front_end.T_base_sensor;
   for (const RelocalisationCandidate& candidate : candidates_->Candidates(map_, points_sensor, hint)) {
     if (candidate.submap_index >= map_.submaps.size()) continue;  // a faulty source: ignore the candidate
+    if (candidate.verified && candidate.T_global_base_guess.has_value()) {
+      const Match match =
+          MatchInSubmap(candidate.submap_index, points_sensor, *candidate.T_global_base_guess);
+      if (match.good && match.score > best.score) best = match;
+      continue;
+    }
     const Pose2D T_global_grid = map_.submaps[candidate.submap_index].T_global_grid();
     const BranchAndBoundScanMatcher matcher(grids_[candidate.submap_index], options_.relocalisation);
     ++stats_.relocalisation_searches;
@@ -167,6 +173,7 @@ void Localiser::Accept(const Match& match) {
 
 LocalisationResult Localiser::AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base) {
   ++stats_.scans;
+  candidates_->Observe(scan, T_odom_base);
   const FilteredScan filtered = FilterScan(scan, map_.front_end.scan_filter);
   LocalisationResult result;
   result.stamp = scan.stamp;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "core/laser_scan.h"
 #include "core/pose2d.h"
 
 namespace wsdf {
@@ -19,6 +20,9 @@ struct SlamState;
 struct RelocalisationCandidate {
   std::size_t submap_index = 0;  ///< Into SlamState::submaps.
   std::optional<Pose2D> T_global_base_guess;
+  /// The source has already verified the guess (e.g. the bag of words + branch and bound of a Relocaliser):
+  /// the localiser only refines and scores it, without a branch-and-bound search of its own.
+  bool verified = false;
 };
 
 /// Where Localiser looks when it has lost track: today the submaps near the last good pose
@@ -27,6 +31,9 @@ struct RelocalisationCandidate {
 class RelocalisationCandidateSource {
  public:
   virtual ~RelocalisationCandidateSource() = default;
+  /// Every scan given to the localiser, before it is localised (a source that builds its own query from the
+  /// last scans keeps them; the default ignores them).
+  virtual void Observe(const LaserScan& /*scan*/, const std::optional<Pose2D>& /*T_odom_base*/) {}
   /// Candidates for this scan, best first (the localiser tries them in order, within its budget).
   /// `T_global_base_hint` is the last pose the localiser trusted (nullopt when it never had one).
   virtual std::vector<RelocalisationCandidate> Candidates(

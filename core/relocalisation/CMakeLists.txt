@@ -4,8 +4,11 @@
 find_package(OpenCV REQUIRED COMPONENTS core features2d imgproc)
 find_package(ZLIB REQUIRED)
 add_library(wsdf_relocalisation STATIC
+  # The Localiser's relocalisation by appearance lives with the localiser's sources but needs this library.
+  ../localisation/bow_relocalisation_candidate_source.cc
   bow_database.cc
   bow_vector.cc
+  geometric_verifier.cc
   keypoint_quadtree.cc
   query_map_builder.cc
   relocalisation_consistency_check.cc

@@ -17,13 +17,18 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 struct Relocaliser::Entry {
   std::shared_ptr<const Submap> submap;
   Pose2D T_global_grid;
-  std::unique_ptr<BranchAndBoundScanMatcher> matcher;
+  SubmapFeatures features;
+  std::unique_ptr<BranchAndBoundScanMatcher> matcher;  // window: the hypothesis window
 };
 
 std::string RelocaliserOptions::Validate() const {
   if (std::string e = features.Validate(); !e.empty()) return std::string("features: ") + e;
   if (std::string e = verification.Validate(); !e.empty()) return std::string("verification: ") + e;
+  if (std::string e = geometry.Validate(); !e.empty()) return std::string("geometry: ") + e;
   if (top_k < 1) return "top_k must be >= 1";
+  if (max_verified < 1) return "max_verified must be >= 1";
+  if (!(hypothesis_window_m > 0.0) || !(hypothesis_window_rad > 0.0))
+    return "hypothesis_window_m and hypothesis_window_rad must be > 0";
   if (!(accept_score > 0.0 && accept_score <= 1.0)) return "accept_score must be in (0, 1]";
   if (!(ambiguity_margin >= 0.0 && ambiguity_margin < 1.0)) return "ambiguity_margin must be in [0, 1)";
   if (!(distinct_translation_m > 0.0) || !(distinct_rotation_rad > 0.0))
@@ -45,7 +50,10 @@ std::string_view ToString(RelocalisationStatus status) {
 }
 
 Relocaliser::Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const RelocaliserOptions& options)
-    : vocabulary_(std::move(vocabulary)), options_(options), extractor_(options.features) {
+    : vocabulary_(std::move(vocabulary)),
+      options_(options),
+      extractor_(options.features),
+      verifier_(options.geometry) {
   assert(vocabulary_ != nullptr);
   assert(options_.Validate().empty());
 }
@@ -54,25 +62,36 @@ Relocaliser::~Relocaliser() = default;
 
 std::size_t Relocaliser::AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid) {
   const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(submap->grid());
-  const SubmapFeatures features = extractor_.Extract(grid);
-  database_.Add(submap->id(), vocabulary_->Transform(features.descriptors));
   auto entry = std::make_unique<Entry>();
+  entry->features = extractor_.Extract(grid);
+  database_.Add(submap->id(), vocabulary_->Transform(entry->features.descriptors));
   entry->submap = std::move(submap);
   entry->T_global_grid = T_global_grid;
-  entry->matcher = std::make_unique<BranchAndBoundScanMatcher>(grid, options_.verification);
+  BranchAndBoundOptions window = options_.verification;
+  window.window_x_m = options_.hypothesis_window_m;
+  window.window_y_m = options_.hypothesis_window_m;
+  window.window_yaw_rad = options_.hypothesis_window_rad;
+  entry->matcher = std::make_unique<BranchAndBoundScanMatcher>(grid, window);
+  const std::size_t count = entry->features.descriptors.size();
   entries_.push_back(std::move(entry));
-  return features.descriptors.size();
+  return count;
 }
 
-RelocalisationCandidate Relocaliser::Verify(const Entry& entry, double bow_score,
-                                            std::span<const Eigen::Vector2d> points_sensor) const {
+const Relocaliser::Entry* Relocaliser::FindEntry(int submap_id) const {
+  // Entries are added in order, so the entry of a map index is found by a scan (few hundred).
+  for (const auto& entry : entries_)
+    if (entry->submap->id() == submap_id) return entry.get();
+  return nullptr;
+}
+
+void Relocaliser::Verify(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor, bool full_window,
+                         const Pose2D& T_grid_sensor_guess, VerifiedCandidate* candidate) const {
   const auto start = std::chrono::steady_clock::now();
-  RelocalisationCandidate candidate;
-  candidate.submap_id = entry.submap->id();
-  candidate.bow_score = bow_score;
-  const BranchAndBoundResult coarse = entry.matcher->MatchFullWindow(points_sensor);
-  candidate.found = coarse.found;
-  candidate.match_score = coarse.score;
+  candidate->searched = true;
+  const BranchAndBoundResult coarse = full_window ? entry.matcher->MatchFullWindow(points_sensor)
+                                                  : entry.matcher->Match(T_grid_sensor_guess, points_sensor);
+  candidate->found = coarse.found;
+  candidate->match_score = coarse.score;
   Pose2D T_grid_sensor = coarse.T_map_sensor;
   if (coarse.found && options_.refine) {
     const ScanMatchResult refined = entry.submap->matcher().Match(points_sensor, coarse.T_map_sensor);
@@ -80,19 +99,18 @@ RelocalisationCandidate Relocaliser::Verify(const Entry& entry, double bow_score
     if (refined.usable() && correction.translation().norm() <= options_.max_refinement_correction_m)
       T_grid_sensor = refined.T_map_sensor;
   }
-  candidate.T_global_sensor = entry.T_global_grid * T_grid_sensor;
-  candidate.verify_ms = MsSince(start);
-  return candidate;
+  candidate->T_global_sensor = entry.T_global_grid * T_grid_sensor;
+  candidate->verify_ms += MsSince(start);
 }
 
 void Relocaliser::Decide(RelocalisationResult* result) const {
-  const std::vector<RelocalisationCandidate>& candidates = result->diagnostics.candidates;
-  const RelocalisationCandidate* best = nullptr;
-  for (const RelocalisationCandidate& c : candidates)
+  const std::vector<VerifiedCandidate>& candidates = result->diagnostics.candidates;
+  const VerifiedCandidate* best = nullptr;
+  for (const VerifiedCandidate& c : candidates)
     if (c.found && (best == nullptr || c.match_score > best->match_score)) best = &c;
   if (best == nullptr) return;
   double second = 0.0;  // best score at a pose distinct from the best one
-  for (const RelocalisationCandidate& c : candidates) {
+  for (const VerifiedCandidate& c : candidates) {
     if (!c.found || &c == best) continue;
     const Pose2D delta = best->T_global_sensor.inverse() * c.T_global_sensor;
     const bool distinct = delta.translation().norm() > options_.distinct_translation_m ||
@@ -116,37 +134,81 @@ void Relocaliser::Decide(RelocalisationResult* result) const {
   result->T_global_sensor = best->T_global_sensor;
 }
 
-RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map,
+RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
                                              std::span<const Eigen::Vector2d> points_sensor) const {
   const auto start = std::chrono::steady_clock::now();
   RelocalisationResult result;
+  RelocalisationDiagnostics& diagnostics = result.diagnostics;
   const SubmapFeatures features = extractor_.Extract(query_map);
-  result.diagnostics.query_features = features.descriptors.size();
-  result.diagnostics.extract_ms = MsSince(start);
+  diagnostics.query_features = features.descriptors.size();
+  diagnostics.extract_ms = MsSince(start);
   const auto bow_start = std::chrono::steady_clock::now();
   const BowVector bow = vocabulary_->Transform(features.descriptors);
-  const std::vector<BowCandidate> candidates = database_.Query(bow, static_cast<std::size_t>(options_.top_k));
-  result.diagnostics.bow_ms = MsSince(bow_start);
-  const auto verify_start = std::chrono::steady_clock::now();
-  for (const BowCandidate& candidate : candidates) {
-    // Entries are added in order, so the database entry of a map index is found by a scan (few hundred).
-    for (const auto& entry : entries_) {
-      if (entry->submap->id() != candidate.map_index) continue;
-      result.diagnostics.candidates.push_back(Verify(*entry, candidate.score, points_sensor));
-      break;
-    }
+  const std::vector<BowCandidate> ranked = database_.Query(bow, static_cast<std::size_t>(options_.top_k));
+  diagnostics.bow_ms = MsSince(bow_start);
+  std::vector<const Entry*> entries;
+  for (const BowCandidate& c : ranked) {
+    const Entry* entry = FindEntry(c.map_index);
+    if (entry == nullptr) continue;
+    entries.push_back(entry);
+    diagnostics.candidates.push_back({});
+    diagnostics.candidates.back().submap_id = c.map_index;
+    diagnostics.candidates.back().bow_score = c.score;
   }
-  result.diagnostics.verify_ms = MsSince(verify_start);
+  if (!options_.geometric_verification) {
+    const auto verify_start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      Verify(*entries[i], points_sensor, true, Pose2D(), &diagnostics.candidates[i]);
+    diagnostics.verify_ms = MsSince(verify_start);
+    Decide(&result);
+    diagnostics.total_ms = MsSince(start);
+    return result;
+  }
+  const auto ransac_start = std::chrono::steady_clock::now();
+  const KeypointSet query{features.keypoints_m, features.descriptors};
+  std::vector<Pose2D> T_grid_sensor_guess(entries.size());
+  std::vector<std::size_t> with_hypothesis;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const SubmapFeatures& f = entries[i]->features;
+    const GeometricHypothesis h = verifier_.Estimate(query, KeypointSet{f.keypoints_m, f.descriptors});
+    VerifiedCandidate& candidate = diagnostics.candidates[i];
+    candidate.descriptor_matches = h.matches;
+    candidate.inliers = h.inliers;
+    candidate.has_hypothesis = h.found;
+    if (!h.found) {
+      ++diagnostics.skipped_no_hypothesis;
+      continue;
+    }
+    T_grid_sensor_guess[i] = h.T_target_source * T_local_sensor;
+    candidate.T_global_sensor_hypothesis = entries[i]->T_global_grid * T_grid_sensor_guess[i];
+    with_hypothesis.push_back(i);
+  }
+  // Most inliers first (ties: the better bag-of-words rank).
+  std::stable_sort(with_hypothesis.begin(), with_hypothesis.end(), [&](std::size_t a, std::size_t b) {
+    return diagnostics.candidates[a].inliers > diagnostics.candidates[b].inliers;
+  });
+  diagnostics.ransac_ms = MsSince(ransac_start);
+  const auto verify_start = std::chrono::steady_clock::now();
+  const std::size_t searched =
+      std::min(with_hypothesis.size(), static_cast<std::size_t>(options_.max_verified));
+  for (std::size_t k = 0; k < searched; ++k) {
+    const std::size_t i = with_hypothesis[k];
+    Verify(*entries[i], points_sensor, false, T_grid_sensor_guess[i], &diagnostics.candidates[i]);
+  }
+  diagnostics.verify_ms = MsSince(verify_start);
   Decide(&result);
-  result.diagnostics.total_ms = MsSince(start);
+  diagnostics.total_ms = MsSince(start);
   return result;
 }
 
 RelocalisationResult Relocaliser::RelocaliseBruteForce(std::span<const Eigen::Vector2d> points_sensor) const {
   const auto start = std::chrono::steady_clock::now();
   RelocalisationResult result;
-  for (const auto& entry : entries_)
-    result.diagnostics.candidates.push_back(Verify(*entry, 0.0, points_sensor));
+  for (const auto& entry : entries_) {
+    result.diagnostics.candidates.push_back({});
+    result.diagnostics.candidates.back().submap_id = entry->submap->id();
+    Verify(*entry, points_sensor, true, Pose2D(), &result.diagnostics.candidates.back());
+  }
   result.diagnostics.verify_ms = MsSince(start);
   Decide(&result);
   result.diagnostics.total_ms = MsSince(start);

@@ -16,8 +16,10 @@ double PeakRssMiB() {
 
 }  // namespace
 
-LocalisationOfflineRunner::LocalisationOfflineRunner(const SlamState& map, const LocaliserOptions& options)
-    : localiser_(map, options) {}
+LocalisationOfflineRunner::LocalisationOfflineRunner(
+    const SlamState& map, const LocaliserOptions& options,
+    std::unique_ptr<RelocalisationCandidateSource> candidates)
+    : localiser_(map, options, std::move(candidates)) {}
 
 void LocalisationOfflineRunner::Run(const carmen::CarmenLog& log, const LocalisationRunRequest& request) {
   const std::size_t total = std::min(log.scans.size(), request.max_scans);

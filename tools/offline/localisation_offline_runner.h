@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -39,7 +40,10 @@ struct LocalisationPassReport {
 /// as possible. Not thread-safe.
 class LocalisationOfflineRunner {
  public:
-  LocalisationOfflineRunner(const SlamState& map, const LocaliserOptions& options);
+  /// `candidates`: the localiser's relocalisation source (nullptr: its default, the submaps near its last
+  /// pose).
+  LocalisationOfflineRunner(const SlamState& map, const LocaliserOptions& options,
+                            std::unique_ptr<RelocalisationCandidateSource> candidates = nullptr);
 
   void Run(const carmen::CarmenLog& log, const LocalisationRunRequest& request);
 

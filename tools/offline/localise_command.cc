@@ -3,13 +3,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "core/localisation/bow_relocalisation_candidate_source.h"
 #include "core/localisation/localiser.h"
+#include "core/relocalisation/vocabulary.h"
 #include "core/slam/slam_system.h"
+#include "daemon/files/text_file_lines.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/state/slam_state_file.h"
 #include "tools/offline/localisation_offline_runner.h"
@@ -43,6 +47,12 @@ void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* 
                  "with --localise: replay the log N times (memory must stay flat)")
       ->needs(localise)
       ->check(CLI::Range(1, 1000));
+  app.add_option(
+         "--relocalise-vocabulary", command->relocalise_vocabulary,
+         "with --localise: a lost robot relocalises by appearance over the whole map (bag of words "
+         "with this vocabulary, e.g. config/vocabulary/wsdf-orb-k10d3.voc) instead of near its last pose")
+      ->needs(localise)
+      ->check(CLI::ExistingFile);
 }
 
 int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& log,
@@ -75,7 +85,29 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
   request.kidnap_at_s = command.kidnap_at_s;
   request.kidnap_duration_s = command.kidnap_duration_s;
   request.repeat = command.repeat;
-  LocalisationOfflineRunner runner(map, LocaliserOptions{});
+  std::unique_ptr<RelocalisationCandidateSource> candidates;
+  double database_build_ms = -1.0;
+  std::size_t database_words = 0;
+  if (!command.relocalise_vocabulary.empty()) {
+    auto vocabulary = std::make_shared<Vocabulary>();
+    std::string bytes;
+    try {
+      bytes = ReadTextFile(command.relocalise_vocabulary);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "wsdf-offline: %s\n", e.what());
+      return 2;
+    }
+    if (!Vocabulary::Parse(bytes, vocabulary.get(), &error)) {
+      std::fprintf(stderr, "wsdf-offline: %s: %s\n", command.relocalise_vocabulary.c_str(), error.c_str());
+      return 2;
+    }
+    database_words = vocabulary->num_words();
+    auto bow =
+        std::make_unique<BowRelocalisationCandidateSource>(map, vocabulary, BowRelocalisationOptions{});
+    database_build_ms = bow->database_build_ms();
+    candidates = std::move(bow);
+  }
+  LocalisationOfflineRunner runner(map, LocaliserOptions{}, std::move(candidates));
   runner.Run(log, request);
 
   const std::uintmax_t state_bytes = std::filesystem::file_size(command.load_state);
@@ -85,6 +117,11 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
                       {"submaps", map.submaps.size()},
                       {"nodes", map.nodes.size()}};
   summary["frontend"] = std::string(ToString(map.front_end.kind));
+  if (database_build_ms >= 0.0)
+    summary["relocalisation"] = {{"source", "bag-of-words"},
+                                 {"vocabulary", command.relocalise_vocabulary},
+                                 {"words", database_words},
+                                 {"database_build_ms", database_build_ms}};
   if (!outputs->Stage(trajectory_path, FormatTumTrajectory(runner.trajectory()), &error) ||
       (!summary_json.empty() && !outputs->Stage(summary_json, summary.dump(2) + "\n", &error)) ||
       !outputs->Commit(&error)) {
@@ -105,6 +142,9 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
                 p + 1, pass.wall_s, pass.wall_s > 0.0 ? runner.data_duration_s() / pass.wall_s : 0.0,
                 pass.tracked, pass.peak_rss_mib);
   }
+  if (database_build_ms >= 0.0)
+    std::printf("relocalisation    bag of words (%zu words), database of %zu submaps built in %.1f ms\n",
+                database_words, map.submaps.size(), database_build_ms);
   if (command.kidnap_duration_s > 0.0)
     std::printf("kidnapped         lost after %d scans, tracking again after %d scans\n",
                 runner.scans_to_lost(), runner.scans_to_recover());

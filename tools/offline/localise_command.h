@@ -21,12 +21,13 @@ struct LocaliseCommand {
   double kidnap_at_s = 0.0;
   double kidnap_duration_s = 0.0;
   int repeat = 1;
+  std::string relocalise_vocabulary;  ///< Non-empty: relocalise by appearance with this vocabulary.
 
   bool enabled() const { return localise; }
 };
 
 /// Adds --load-state, --localise, --initial-pose, --initial-pose-from-map, --kidnap-at, --kidnap-duration
-/// and --repeat to wsdf-offline's command line (--localise excludes --slam).
+/// --repeat and --relocalise-vocabulary to wsdf-offline's command line (--localise excludes --slam).
 void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* command);
 
 /// Loads the state file, localises the log against it (LocalisationOfflineRunner), stages the trajectory

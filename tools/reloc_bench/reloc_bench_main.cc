@@ -5,6 +5,7 @@
 // queries from other logs count false relocalisations. Prints a JSON summary.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -20,6 +21,7 @@
 
 #include "core/relocalisation/vocabulary.h"
 #include "daemon/files/text_file_lines.h"
+#include "daemon/state/slam_state_file.h"
 #include "daemon/version/build_info.h"
 #include "tools/reloc_bench/relocalisation_benchmark.h"
 
@@ -92,12 +94,30 @@ int main(int argc, char** argv) {
   app.add_option("--max-range", reloc.verification.max_range_m, "Verification points up to this range, m");
   app.add_option("--margin", reloc.ambiguity_margin, "Ambiguity margin")->capture_default_str();
   app.add_option("--max-features", reloc.features.max_features, "Features per map")->capture_default_str();
+  bool full_window = false;
+  app.add_flag("--full-window", full_window,
+               "No geometric verification: full-window branch and bound over the top-k (the old path)");
+  app.add_option("--max-verified", reloc.max_verified, "Candidates searched after RANSAC")
+      ->capture_default_str();
+  app.add_option("--min-inliers", reloc.geometry.min_inliers, "RANSAC inliers needed")->capture_default_str();
+  app.add_option("--inlier-radius", reloc.geometry.inlier_radius_m, "RANSAC inlier radius, m")
+      ->capture_default_str();
+  app.add_option("--ratio", reloc.geometry.ratio, "Descriptor ratio test")->capture_default_str();
+  app.add_option("--max-hamming", reloc.geometry.max_hamming, "Descriptor distance limit")
+      ->capture_default_str();
+  app.add_option("--window-m", reloc.hypothesis_window_m, "Branch-and-bound window around the hypothesis, m")
+      ->capture_default_str();
   app.add_option("--other-logs", other_logs, "Logs whose queries must not relocalise in this map")
       ->check(CLI::ExistingFile);
   app.add_option("--other-every", other_every, "Every n-th scan of the other logs")->capture_default_str();
   app.add_flag("--front-end-only", front_end_only, "Reference run without the back-end (local frame)");
+  std::string state_path;
+  app.add_option("--state", state_path,
+                 "Instead of a SLAM run: a state saved by wsdf-offline LOG --slam --save-state FILE")
+      ->check(CLI::ExistingFile);
   app.add_option("--per-query", per_query_path, "Write one JSON line per query here");
   CLI11_PARSE(app, argc, argv);
+  reloc.geometric_verification = !full_window;
   if (const std::string e = reloc.Validate(); !e.empty()) {
     std::cerr << "wsdf-reloc-bench: " << e << "\n";
     return 2;
@@ -124,7 +144,17 @@ int main(int argc, char** argv) {
   }
   const wsdf::SlamSystemOptions slam_options;
   const auto map_start = std::chrono::steady_clock::now();
-  const wsdf::ReferenceRun run = wsdf::BuildReferenceRun(log, slam_options, !front_end_only, max_scans);
+  wsdf::ReferenceRun run;
+  if (state_path.empty()) {
+    run = wsdf::BuildReferenceRun(log, slam_options, !front_end_only, max_scans);
+  } else {
+    wsdf::SlamState state;
+    if (!wsdf::LoadSlamStateFile(state_path, slam_options.front_end, &state, &error)) {
+      std::cerr << "wsdf-reloc-bench: " << error << "\n";
+      return 1;
+    }
+    run = wsdf::ReferenceRunFromState(log, state);
+  }
   const double map_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - map_start).count();
   const auto db_start = std::chrono::steady_clock::now();
   wsdf::Relocaliser relocaliser(vocabulary, reloc);
@@ -192,14 +222,28 @@ int main(int argc, char** argv) {
                              {"total_ms", o.result.diagnostics.total_ms},
                              {"extract_ms", o.result.diagnostics.extract_ms},
                              {"verify_ms", o.result.diagnostics.verify_ms},
+                             {"ransac_ms", o.result.diagnostics.ransac_ms},
+                             {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
                              {"query_features", o.result.diagnostics.query_features}};
       nlohmann::json candidates = nlohmann::json::array();
-      for (const auto& c : o.result.diagnostics.candidates)
-        candidates.push_back({{"submap", c.submap_id},
-                              {"bow", c.bow_score},
-                              {"score", c.match_score},
-                              {"found", c.found},
-                              {"ms", c.verify_ms}});
+      for (const auto& c : o.result.diagnostics.candidates) {
+        nlohmann::json cj = {{"submap", c.submap_id},
+                             {"bow", c.bow_score},
+                             {"matches", c.descriptor_matches},
+                             {"inliers", c.inliers},
+                             {"hypothesis", c.has_hypothesis},
+                             {"searched", c.searched},
+                             {"score", c.match_score},
+                             {"found", c.found},
+                             {"ms", c.verify_ms}};
+        if (c.has_hypothesis && o.has_reference) {
+          const wsdf::Pose2D delta =
+              o.reference.inverse() * (c.T_global_sensor_hypothesis * bench.T_base_sensor.inverse());
+          cj["hypothesis_error_m"] = delta.translation().norm();
+          cj["hypothesis_error_deg"] = std::abs(delta.yaw()) * 57.29577951308232;
+        }
+        candidates.push_back(cj);
+      }
       line["candidates"] = candidates;
       if (o.brute_force.has_value())
         line["brute_force"] = {{"status", wsdf::ToString(o.brute_force->status)},

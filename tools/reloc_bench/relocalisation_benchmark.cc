@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "core/front_end.h"
@@ -89,6 +90,48 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
   return run;
 }
 
+ReferenceRun ReferenceRunFromState(const carmen::CarmenLog& log, const SlamState& state) {
+  ReferenceRun run;
+  const std::size_t total = log.scans.size();
+  run.T_global_base.assign(total, Pose2D());
+  run.has_pose.assign(total, 0);
+  if (total == 0) return run;
+  const double t_half = 0.5 * (log.scans.front().ipc_timestamp_s + log.scans.back().ipc_timestamp_s);
+  run.first_half_end = total;
+  for (std::size_t i = 0; i < total; ++i) {
+    if (log.scans[i].ipc_timestamp_s > t_half) {
+      run.first_half_end = i;
+      break;
+    }
+  }
+  std::map<SensorTime, std::size_t> scan_by_stamp;
+  for (std::size_t i = 0; i < total; ++i) scan_by_stamp.emplace(log.scans[i].scan.stamp, i);
+  std::vector<std::size_t> node_scan(state.nodes.size(), total);  // total: not in this log
+  for (std::size_t n = 0; n < state.nodes.size(); ++n) {
+    const auto it = scan_by_stamp.find(state.nodes[n].stamp);
+    if (it == scan_by_stamp.end()) continue;
+    node_scan[n] = it->second;
+    run.T_global_base[it->second] = state.nodes[n].T_global_base;
+    run.has_pose[it->second] = 1;
+  }
+  std::vector<std::size_t> count(state.submaps.size(), 0), last_scan(state.submaps.size(), 0);
+  for (const PoseGraphConstraint& c : state.constraints) {
+    if (c.kind != ConstraintKind::kIntraSubmap) continue;
+    const auto s = static_cast<std::size_t>(c.submap.value);
+    const auto n = static_cast<std::size_t>(c.to_scan.value);
+    if (s >= count.size() || n >= node_scan.size()) continue;
+    ++count[s];
+    last_scan[s] = std::max(last_scan[s], node_scan[n]);
+  }
+  const auto full = static_cast<std::size_t>(std::max(1, state.front_end.submaps.scans_per_submap));
+  for (std::size_t s = 0; s < state.submaps.size(); ++s) {
+    if (count[s] < full || last_scan[s] >= run.first_half_end) continue;
+    run.map_submaps.emplace_back(state.submaps[s].submap, state.submaps[s].T_global_grid());
+    run.map_scans_end = std::max(run.map_scans_end, last_scan[s] + 1);
+  }
+  return run;
+}
+
 std::vector<std::size_t> SelectQueries(const ReferenceRun& run, const RelocBenchOptions& options) {
   std::vector<Eigen::Vector2d> first_half;
   for (std::size_t i = 0; i < run.map_scans_end; ++i)
@@ -127,9 +170,11 @@ std::vector<QueryOutcome> RunQueries(const carmen::CarmenLog& log, const Referen
     const QueryMap query = builder.Build(QueryWindow(log, outcome.scan, options.window_scans));
     outcome.build_ms = MsSince(build_start);
     // The window's last scan may have been dropped by the fresh front-end; then its pose is not the query's.
-    outcome.result = relocaliser.Relocalise(query.grid, query.points_sensor);
+    outcome.result = relocaliser.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
     const bool has_reference = run.has_pose[outcome.scan] != 0;
     const Pose2D& reference = run.T_global_base[outcome.scan];
+    outcome.has_reference = has_reference;
+    outcome.reference = reference;
     if (outcome.result.status == RelocalisationStatus::kAccepted && has_reference)
       Compare(outcome.result.T_global_sensor * options.T_base_sensor.inverse(), reference, &outcome.error_m,
               &outcome.error_deg);

@@ -10,6 +10,7 @@
 #include "core/pose2d.h"
 #include "core/relocalisation/query_map_builder.h"
 #include "core/relocalisation/relocaliser.h"
+#include "core/slam/slam_state.h"
 #include "core/slam/slam_system.h"
 #include "core/submaps/submap.h"
 #include "drivers/carmen/carmen_log_reader.h"
@@ -35,6 +36,11 @@ struct ReferenceRun {
 ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOptions& options, bool slam,
                                std::size_t max_scans);
 
+/// The same from a state saved by `wsdf-offline --slam --save-state` over the same log (no SLAM run here):
+/// reference poses are the saved nodes' optimised poses (scans without a node have none), the map is the
+/// submaps whose `scans_per_submap` nodes all lie in the first half.
+ReferenceRun ReferenceRunFromState(const carmen::CarmenLog& log, const SlamState& state);
+
 struct RelocBenchOptions {
   std::size_t query_every = 5;         ///< Every k-th scan of the second half ...
   double max_distance_to_map_m = 1.0;  ///< ... whose pose lies this close to the first half's trajectory.
@@ -49,6 +55,8 @@ struct QueryOutcome {
   RelocalisationResult result;
   double error_m = -1.0;  ///< Against the reference (accepted only; −1 otherwise).
   double error_deg = -1.0;
+  bool has_reference = false;
+  Pose2D reference;       ///< The reference base pose (meaningful when has_reference).
   double build_ms = 0.0;  ///< Building the query's local map (not part of the relocalisation time).
   std::optional<RelocalisationResult> brute_force;
   double brute_error_m = -1.0;

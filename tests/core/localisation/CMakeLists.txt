@@ -1,5 +1,6 @@
 wsdf_add_gtest(NAME localisation_tests
   SOURCES
+    bow_relocalisation_candidate_source_test.cc
     localiser_test.cc
     nearby_submaps_candidate_source_test.cc
-  LIBS wsdf_core)
+  LIBS wsdf_core wsdf_relocalisation)

@@ -72,7 +72,8 @@ TEST(Relocaliser, BowLookupReturnsTheRightSubmap) {
   for (int r = 0; r < rooms; ++r) {
     const Pose2D start(r * kSpacingM + 3.0, 2.5, 0.7 + 0.4 * r);
     const QueryMap query = Query(world, start);
-    const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+    const RelocalisationResult result =
+        relocaliser.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
     ASSERT_FALSE(result.diagnostics.candidates.empty());
     ranked_first += result.diagnostics.candidates.front().submap_id == r;
     bool in_top_3 = false;
@@ -100,7 +101,8 @@ TEST(Relocaliser, IdenticalPlacesAreAmbiguousNotAGuess) {
   Relocaliser relocaliser(map.vocabulary, options);
   for (const auto& submap : map.submaps) relocaliser.AddSubmap(submap, Pose2D());
   const QueryMap query = Query(world, Pose2D(3.0, 2.5, 0.4));
-  const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+  const RelocalisationResult result =
+      relocaliser.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
   EXPECT_EQ(result.status, RelocalisationStatus::kAmbiguous);
   EXPECT_LT(result.confidence, 0.3);
   const RelocalisationResult brute = relocaliser.RelocaliseBruteForce(query.points_sensor);
@@ -113,7 +115,8 @@ TEST(Relocaliser, APlaceNotInTheMapIsNotFound) {
   Relocaliser relocaliser(map.vocabulary, RelocaliserOptions{});
   for (const auto& submap : map.submaps) relocaliser.AddSubmap(submap, Pose2D());
   const QueryMap query = Query(world, Pose2D(3 * kSpacingM + 3.0, 2.5, 0.2));
-  const RelocalisationResult result = relocaliser.Relocalise(query.grid, query.points_sensor);
+  const RelocalisationResult result =
+      relocaliser.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
   EXPECT_NE(result.status, RelocalisationStatus::kAccepted) << "score " << result.score;
 }
 

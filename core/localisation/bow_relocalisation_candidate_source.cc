@@ -1,0 +1,80 @@
+#include "core/localisation/bow_relocalisation_candidate_source.h"
+
+#include <cassert>
+#include <chrono>
+#include <utility>
+
+namespace wsdf {
+namespace {
+
+QueryMapOptions MakeQueryOptions(const SlamState& map, double point_spacing_m) {
+  QueryMapOptions options;
+  options.front_end = map.front_end;
+  options.grid = map.front_end.submaps.grid;  // the map's submaps' grid: same resolution as the query's
+  options.point_spacing_m = point_spacing_m;
+  return options;
+}
+
+}  // namespace
+
+RelocaliserOptions BowRelocalisationOptions::DefaultRelocaliserOptions() {
+  RelocaliserOptions options;
+  options.verification.max_range_m = 15.0;
+  options.verification.min_score = 0.6;
+  return options;
+}
+
+std::string BowRelocalisationOptions::Validate() const {
+  if (std::string e = relocaliser.Validate(); !e.empty()) return "relocaliser: " + e;
+  if (min_window_scans < 1 || window_scans < min_window_scans)
+    return "window_scans must be >= min_window_scans >= 1";
+  if (!(point_spacing_m > 0.0)) return "point_spacing_m must be > 0";
+  return {};
+}
+
+BowRelocalisationCandidateSource::BowRelocalisationCandidateSource(
+    const SlamState& map, std::shared_ptr<const Vocabulary> vocabulary,
+    const BowRelocalisationOptions& options)
+    : options_(options),
+      T_base_sensor_(map.front_end.T_base_sensor),
+      relocaliser_(std::move(vocabulary), options.relocaliser),
+      builder_(MakeQueryOptions(map, options.point_spacing_m)) {
+  assert(options_.Validate().empty());
+  const auto start = std::chrono::steady_clock::now();
+  for (const SlamStateSubmap& submap : map.submaps)
+    relocaliser_.AddSubmap(submap.submap, submap.T_global_grid());
+  database_build_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BowRelocalisationCandidateSource::Observe(const LaserScan& scan,
+                                               const std::optional<Pose2D>& T_odom_base) {
+  window_.push_back({scan, T_odom_base});
+  while (window_.size() > options_.window_scans) window_.pop_front();
+}
+
+RelocalisationResult BowRelocalisationCandidateSource::Query(std::size_t scans) const {
+  const std::vector<QueryMapBuilder::Scan> window(window_.end() - static_cast<std::ptrdiff_t>(scans),
+                                                  window_.end());
+  const QueryMap query = builder_.Build(window);
+  return relocaliser_.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+}
+
+std::vector<RelocalisationCandidate> BowRelocalisationCandidateSource::Candidates(
+    const SlamState& map, std::span<const Eigen::Vector2d>, const std::optional<Pose2D>&) {
+  std::vector<RelocalisationCandidate> candidates;
+  if (window_.size() < options_.min_window_scans) return candidates;
+  ++queries_;
+  last_result_ = Query(window_.size());
+  if (last_result_.status != RelocalisationStatus::kAccepted && window_.size() > options_.min_window_scans) {
+    ++queries_;
+    last_result_ = Query(options_.min_window_scans);
+  }
+  if (last_result_.status != RelocalisationStatus::kAccepted) return candidates;
+  const auto index = static_cast<std::size_t>(last_result_.submap_id);
+  if (index >= map.submaps.size()) return candidates;
+  candidates.push_back({index, last_result_.T_global_sensor * T_base_sensor_.inverse(), true});
+  return candidates;
+}
+
+}  // namespace wsdf
