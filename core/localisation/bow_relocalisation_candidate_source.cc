@@ -19,8 +19,7 @@ QueryMapOptions MakeQueryOptions(const SlamState& map, double point_spacing_m) {
 
 RelocaliserOptions BowRelocalisationOptions::DefaultRelocaliserOptions() {
   RelocaliserOptions options;
-  options.verification.max_range_m = 15.0;
-  options.verification.min_score = 0.6;
+  options.top_k = 16;  // RANSAC is cheap: look at more candidates than the bag of words ranks well
   return options;
 }
 

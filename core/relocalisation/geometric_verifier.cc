@@ -73,6 +73,18 @@ std::vector<MatchPair> Inliers(const KeypointSet& source, const KeypointSet& tar
   return inliers;
 }
 
+// The same count without building the list (the RANSAC loop's inner step).
+std::size_t CountInliers(const std::vector<Eigen::Vector2d>& source_m,
+                         const std::vector<Eigen::Vector2d>& target_m, const Pose2D& T_target_source,
+                         double radius2) {
+  const Eigen::Matrix2d R = T_target_source.rotation();
+  const Eigen::Vector2d t = T_target_source.translation();
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < source_m.size(); ++k)
+    count += (R * source_m[k] + t - target_m[k]).squaredNorm() <= radius2;
+  return count;
+}
+
 }  // namespace
 
 std::string GeometricVerificationOptions::Validate() const {
@@ -101,7 +113,15 @@ GeometricHypothesis GeometricVerifier::Estimate(const KeypointSet& source, const
   const bool exhaustive = all_pairs <= iterations;
   std::mt19937 rng(options_.seed);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
-  std::vector<MatchPair> best_inliers;
+  // The matched keypoints side by side, so that the loop reads them in order.
+  std::vector<Eigen::Vector2d> source_m, target_m;
+  for (const MatchPair& m : matches) {
+    source_m.push_back(source.keypoints_m[m.source]);
+    target_m.push_back(target.keypoints_m[m.target]);
+  }
+  const double radius2 = options_.inlier_radius_m * options_.inlier_radius_m;
+  std::size_t best_count = 0;
+  Pose2D best_T;
   std::size_t a = 0, b = 1;  // the exhaustive enumeration's current pair
   for (std::size_t it = 0; it < std::min(all_pairs, iterations); ++it) {
     std::size_t i = a, j = b;
@@ -112,19 +132,22 @@ GeometricHypothesis GeometricVerifier::Estimate(const KeypointSet& source, const
       j = pick(rng);
       if (i == j) continue;
     }
-    const std::vector<MatchPair> sample = {matches[i], matches[j]};
-    const double d_source =
-        (source.keypoints_m[sample[0].source] - source.keypoints_m[sample[1].source]).norm();
-    const double d_target =
-        (target.keypoints_m[sample[0].target] - target.keypoints_m[sample[1].target]).norm();
+    const double d_source = (source_m[i] - source_m[j]).norm();
+    const double d_target = (target_m[i] - target_m[j]).norm();
     // Rigid: the two keypoints must be as far apart in both maps, and far enough to fix the rotation.
     if (std::abs(d_source - d_target) > 2.0 * options_.inlier_radius_m ||
         d_source < 4.0 * options_.inlier_radius_m)
       continue;
-    std::vector<MatchPair> inliers =
-        Inliers(source, target, matches, FitRigid(source, target, sample), options_.inlier_radius_m);
-    if (inliers.size() > best_inliers.size()) best_inliers = std::move(inliers);
+    const Pose2D T = FitRigid(source, target, {matches[i], matches[j]});
+    const std::size_t count = CountInliers(source_m, target_m, T, radius2);
+    if (count > best_count) {
+      best_count = count;
+      best_T = T;
+    }
   }
+  std::vector<MatchPair> best_inliers =
+      best_count >= 2 ? Inliers(source, target, matches, best_T, options_.inlier_radius_m)
+                      : std::vector<MatchPair>{};
   if (best_inliers.size() < 2) return hypothesis;
   // Refit on the inliers, then once more on the inliers of the refit.
   Pose2D T = FitRigid(source, target, best_inliers);

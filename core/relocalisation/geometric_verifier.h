@@ -19,8 +19,9 @@ struct GeometricVerificationOptions {
   int max_hamming = 80;
   double ratio = 0.9;
   /// RANSAC of a 2D rigid transform from pairs of matches: at most this many pairs are drawn (all pairs when
-  /// there are fewer), with a fixed seed so that a query always gives the same answer.
-  int ransac_iterations = 300;
+  /// there are fewer: up to 100 matches), with a fixed seed so that a query always gives the same answer.
+  /// Few inliers among many matches on CSAIL (often under 10 %): 300 samples missed most right transforms.
+  int ransac_iterations = 5000;
   std::uint32_t seed = 20261215;
   /// A match is an inlier when the transformed query keypoint lies this close to its candidate keypoint.
   double inlier_radius_m = 0.3;

@@ -21,12 +21,20 @@ struct Relocaliser::Entry {
   std::unique_ptr<BranchAndBoundScanMatcher> matcher;  // window: the hypothesis window
 };
 
+BranchAndBoundOptions RelocaliserOptions::DefaultVerificationOptions() {
+  BranchAndBoundOptions options;
+  options.max_range_m = 15.0;
+  options.min_score = 0.4;
+  return options;
+}
+
 std::string RelocaliserOptions::Validate() const {
   if (std::string e = features.Validate(); !e.empty()) return std::string("features: ") + e;
   if (std::string e = verification.Validate(); !e.empty()) return std::string("verification: ") + e;
   if (std::string e = geometry.Validate(); !e.empty()) return std::string("geometry: ") + e;
   if (top_k < 1) return "top_k must be >= 1";
   if (max_verified < 1) return "max_verified must be >= 1";
+  if (lookalike_min_inliers < 2) return "lookalike_min_inliers must be >= 2";
   if (!(hypothesis_window_m > 0.0) || !(hypothesis_window_rad > 0.0))
     return "hypothesis_window_m and hypothesis_window_rad must be > 0";
   if (!(accept_score > 0.0 && accept_score <= 1.0)) return "accept_score must be in (0, 1]";
@@ -175,10 +183,7 @@ RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, c
     candidate.descriptor_matches = h.matches;
     candidate.inliers = h.inliers;
     candidate.has_hypothesis = h.found;
-    if (!h.found) {
-      ++diagnostics.skipped_no_hypothesis;
-      continue;
-    }
+    if (h.inliers < 2) continue;  // no transform at all
     T_grid_sensor_guess[i] = h.T_target_source * T_local_sensor;
     candidate.T_global_sensor_hypothesis = entries[i]->T_global_grid * T_grid_sensor_guess[i];
     with_hypothesis.push_back(i);
@@ -187,6 +192,20 @@ RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, c
   std::stable_sort(with_hypothesis.begin(), with_hypothesis.end(), [&](std::size_t a, std::size_t b) {
     return diagnostics.candidates[a].inliers > diagnostics.candidates[b].inliers;
   });
+  // A candidate below min_inliers is still searched when it comes close to the best one (a look-alike
+  // place whose RANSAC was unlucky must not be skipped, or the ambiguity would go unseen).
+  const std::size_t best_inliers =
+      with_hypothesis.empty() ? 0 : diagnostics.candidates[with_hypothesis[0]].inliers;
+  std::erase_if(with_hypothesis, [&](std::size_t i) {
+    const VerifiedCandidate& c = diagnostics.candidates[i];
+    const bool keep =
+        c.has_hypothesis || (best_inliers >= static_cast<std::size_t>(options_.geometry.min_inliers) &&
+                             c.inliers >= static_cast<std::size_t>(options_.lookalike_min_inliers) &&
+                             2 * c.inliers >= best_inliers);
+    return !keep;
+  });
+  for (const VerifiedCandidate& c : diagnostics.candidates)
+    diagnostics.skipped_no_hypothesis += !c.has_hypothesis;
   diagnostics.ransac_ms = MsSince(ransac_start);
   const auto verify_start = std::chrono::steady_clock::now();
   const std::size_t searched =

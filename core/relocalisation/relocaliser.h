@@ -31,22 +31,29 @@ struct RelocaliserOptions {
   bool geometric_verification = true;
   GeometricVerificationOptions geometry;
   int max_verified = 3;
+  /// ... and so is a candidate with fewer than min_inliers but at least this many and half the best's: a
+  /// look-alike of the best place (identical rooms) must be searched, or the ambiguity would go unseen.
+  int lookalike_min_inliers = 4;
   double hypothesis_window_m = 1.0;
   double hypothesis_window_rad = 0.17453292519943295;  // 10°
   /// Branch and bound (its window fields are replaced by the hypothesis window), then refinement with the
   /// submap's own matcher (LM on its WSDF or GN on its occupancy grid, as the back-end refines loop
   /// closures).
-  BranchAndBoundOptions verification;
+  BranchAndBoundOptions verification = DefaultVerificationOptions();
   bool refine = true;
   double max_refinement_correction_m = 0.3;
-  /// A verified match is accepted at this branch-and-bound score (mean probability) or above.
-  double accept_score = 0.6;
+  /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured on
+  /// CSAIL (BENCHMARKS §13): right RANSAC hypotheses score 0.31-0.74 (most above 0.45), wrong ones <= 0.39.
+  double accept_score = 0.45;
   /// Two accepted matches at distinct poses (farther apart than these) whose scores differ by less than the
   /// margin make the result ambiguous: the robot must move; no guess is returned.
   double ambiguity_margin = 0.03;
   double distinct_translation_m = 1.0;
   double distinct_rotation_rad = 0.17453292519943295;  // 10°
 
+  /// Points up to 15 m (fewer rotations for a full-window search), min score 0.4 (below accept_score, so
+  /// that a look-alike's score is seen by the ambiguity rule).
+  static BranchAndBoundOptions DefaultVerificationOptions();
   std::string Validate() const;
 };
 
@@ -71,7 +78,7 @@ struct VerifiedCandidate {
 struct RelocalisationDiagnostics {
   std::size_t query_features = 0;
   std::vector<VerifiedCandidate> candidates;  ///< In database order (best bag-of-words score first).
-  std::size_t skipped_no_hypothesis = 0;      ///< Candidates without a RANSAC hypothesis.
+  std::size_t skipped_no_hypothesis = 0;      ///< Candidates below min_inliers (look-alikes incl.).
   double extract_ms = 0.0;                    ///< Features of the query map.
   double bow_ms = 0.0;                        ///< Bag of words + database query.
   double ransac_ms = 0.0;                     ///< Descriptor matching + RANSAC of all candidates.

@@ -72,13 +72,14 @@ std::string SubmapFeatureOptions::Validate() const {
   return {};
 }
 
-GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px) {
+GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px, bool unknown_as_free) {
+  const std::uint8_t unknown = unknown_as_free ? 255 : 128;
   GridImage image;
   image.pad_px = pad_px;
   image.width_px = grid.size_cells().x() + 2 * pad_px;
   image.height_px = grid.size_cells().y() + 2 * pad_px;
   image.pixels.assign(static_cast<std::size_t>(image.width_px) * static_cast<std::size_t>(image.height_px),
-                      128);
+                      unknown);
   for (int y = 0; y < grid.size_cells().y(); ++y) {
     for (int x = 0; x < grid.size_cells().x(); ++x) {
       const std::uint8_t value = grid.Value(grid.origin_cell() + Eigen::Vector2i(x, y));
@@ -87,7 +88,7 @@ GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px) {
                          static_cast<std::size_t>(x + pad_px);
       // Three levels: walls black, free white, uncertain grey, so that only the map's structure makes
       // corners (the free space's probability noise would make spurious ones).
-      image.pixels[index] = value >= kWallValue ? 0 : (value <= kFreeValue ? 255 : 128);
+      image.pixels[index] = value >= kWallValue ? 0 : (value <= kFreeValue ? 255 : unknown);
     }
   }
   return image;
@@ -100,7 +101,7 @@ SubmapFeatureExtractor::SubmapFeatureExtractor(const SubmapFeatureOptions& optio
 SubmapFeatures SubmapFeatureExtractor::Extract(const ProbabilityGrid& grid) const {
   SubmapFeatures features;
   if (grid.empty()) return features;
-  GridImage rendered = RenderGridImage(grid, kPadPx);
+  GridImage rendered = RenderGridImage(grid, kPadPx, options_.unknown_as_free);
   features.diagnostics.image_width_px = rendered.width_px;
   features.diagnostics.image_height_px = rendered.height_px;
   cv::Mat image(rendered.height_px, rendered.width_px, CV_8UC1, rendered.pixels.data());

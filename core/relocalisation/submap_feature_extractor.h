@@ -23,6 +23,9 @@ struct SubmapFeatureOptions {
   /// Gaussian blur of the rendered image before detection (sigma in pixels; 0 = none): grid cells are
   /// aliased, and a little smoothing makes corners repeatable between two renderings of the same walls.
   double blur_sigma_px = 1.0;
+  /// Render unknown (and uncertain) cells as free space: the image shows the walls only, so that a corner
+  /// looks the same in a small query map (mostly unexplored) as in a full submap (explored around it).
+  bool unknown_as_free = true;
 
   std::string Validate() const;
 };
@@ -51,7 +54,8 @@ struct GridImage {
   int pad_px = 0;
   std::vector<std::uint8_t> pixels;  // row-major
 };
-GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px);
+/// `unknown_as_free`: unknown and uncertain cells white too (two levels).
+GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px, bool unknown_as_free = false);
 
 /// Renders a submap's probability grid to an 8-bit image, detects FAST corners per image cell (ORB-SLAM2's
 /// grid of cells with a fallback threshold), spreads them with a quadtree keeping the strongest per node,

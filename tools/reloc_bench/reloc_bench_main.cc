@@ -36,7 +36,7 @@ double Percentile(std::vector<double> values, double fraction) {
 
 nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool brute) {
   std::size_t n = 0, accepted = 0, ambiguous = 0, ok_tight = 0, ok_loose = 0;
-  std::vector<double> times_ms, build_ms;
+  std::vector<double> times_ms, build_ms, cpu_ms;
   for (const wsdf::QueryOutcome& o : outcomes) {
     if (brute && !o.brute_force.has_value()) continue;
     const wsdf::RelocalisationResult& r = brute ? *o.brute_force : o.result;
@@ -48,6 +48,7 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
     ok_loose += e_m >= 0.0 && e_m <= 0.3 && e_deg <= 3.0;
     times_ms.push_back(r.diagnostics.total_ms);
     build_ms.push_back(o.build_ms);
+    if (!brute) cpu_ms.push_back(o.cpu_ms);
   }
   const double dn = n > 0 ? static_cast<double>(n) : 1.0;
   return {{"queries", n},
@@ -58,6 +59,7 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
           {"success_0.3m_3deg", static_cast<double>(ok_loose) / dn},
           {"wrong_accepted", accepted - ok_loose},
           {"time_ms", {{"median", Percentile(times_ms, 0.5)}, {"p95", Percentile(times_ms, 0.95)}}},
+          {"cpu_ms", {{"median", Percentile(cpu_ms, 0.5)}, {"p95", Percentile(cpu_ms, 0.95)}}},
           {"query_map_build_ms", {{"median", Percentile(build_ms, 0.5)}}}};
 }
 
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
   wsdf::RelocBenchOptions bench;
   wsdf::RelocaliserOptions reloc;
   reloc.verification.max_range_m = 15.0;
-  reloc.verification.min_score = 0.6;
+  reloc.verification.min_score = 0.4;
   std::size_t other_every = 10;
   app.add_option("log", log_path, "CARMEN log to build the map from")->required()->check(CLI::ExistingFile);
   app.add_option("--vocabulary", vocabulary_path, "Vocabulary file")->required()->check(CLI::ExistingFile);
@@ -94,6 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--max-range", reloc.verification.max_range_m, "Verification points up to this range, m");
   app.add_option("--margin", reloc.ambiguity_margin, "Ambiguity margin")->capture_default_str();
   app.add_option("--max-features", reloc.features.max_features, "Features per map")->capture_default_str();
+  app.add_flag("--unknown-as-free", reloc.features.unknown_as_free,
+               "Render unknown cells white (walls only)");
   bool full_window = false;
   app.add_flag("--full-window", full_window,
                "No geometric verification: full-window branch and bound over the top-k (the old path)");
@@ -103,6 +107,9 @@ int main(int argc, char** argv) {
   app.add_option("--inlier-radius", reloc.geometry.inlier_radius_m, "RANSAC inlier radius, m")
       ->capture_default_str();
   app.add_option("--ratio", reloc.geometry.ratio, "Descriptor ratio test")->capture_default_str();
+  app.add_option("--ransac-iterations", reloc.geometry.ransac_iterations,
+                 "RANSAC samples (all pairs if fewer)")
+      ->capture_default_str();
   app.add_option("--max-hamming", reloc.geometry.max_hamming, "Descriptor distance limit")
       ->capture_default_str();
   app.add_option("--window-m", reloc.hypothesis_window_m, "Branch-and-bound window around the hypothesis, m")
@@ -223,6 +230,7 @@ int main(int argc, char** argv) {
                              {"extract_ms", o.result.diagnostics.extract_ms},
                              {"verify_ms", o.result.diagnostics.verify_ms},
                              {"ransac_ms", o.result.diagnostics.ransac_ms},
+                             {"cpu_ms", o.cpu_ms},
                              {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
                              {"query_features", o.result.diagnostics.query_features}};
       nlohmann::json candidates = nlohmann::json::array();

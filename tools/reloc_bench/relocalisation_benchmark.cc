@@ -1,5 +1,7 @@
 #include "tools/reloc_bench/relocalisation_benchmark.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,12 @@ namespace {
 
 double MsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
 void Compare(const Pose2D& estimate, const Pose2D& reference, double* error_m, double* error_deg) {
@@ -170,7 +178,9 @@ std::vector<QueryOutcome> RunQueries(const carmen::CarmenLog& log, const Referen
     const QueryMap query = builder.Build(QueryWindow(log, outcome.scan, options.window_scans));
     outcome.build_ms = MsSince(build_start);
     // The window's last scan may have been dropped by the fresh front-end; then its pose is not the query's.
+    const double cpu_start_ms = ThreadCpuMs();
     outcome.result = relocaliser.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+    outcome.cpu_ms = ThreadCpuMs() - cpu_start_ms;
     const bool has_reference = run.has_pose[outcome.scan] != 0;
     const Pose2D& reference = run.T_global_base[outcome.scan];
     outcome.has_reference = has_reference;

@@ -57,6 +57,7 @@ struct QueryOutcome {
   double error_deg = -1.0;
   bool has_reference = false;
   Pose2D reference;       ///< The reference base pose (meaningful when has_reference).
+  double cpu_ms = 0.0;    ///< CPU time of the relocalisation on its thread (the machine may be shared).
   double build_ms = 0.0;  ///< Building the query's local map (not part of the relocalisation time).
   std::optional<RelocalisationResult> brute_force;
   double brute_error_m = -1.0;
