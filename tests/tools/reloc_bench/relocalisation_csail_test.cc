@@ -1,7 +1,7 @@
 // A regression guard on a small real relocalisation run: the whole CSAIL log with the front-end only (no
 // back-end: fast), the map from the submaps the front-end finished in the first half, queries from the second
 // half relocalised with no prior against it with the shipped vocabulary (trained on the other logs). Kept out
-// of the ASan run (scripts/test.sh: full-window branch and bound at -O0 takes minutes).
+// of the ASan run (scripts/test.sh: the front-end over the whole log at -O0 takes minutes).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -14,9 +14,15 @@
 namespace wsdf {
 namespace {
 
-// Measured 2026-12-15: 4 of 4 within 0.3 m / 3° (errors 0.02-0.11 m), none wrong.
-constexpr int kMinCorrect = 3;
+// The reference is the front-end's own trajectory, which drifts: against it, right relocalisations in the
+// second half are off by a steady 0.55-0.62 m around scans 1458-1490 (consecutive queries, same offset), so
+// "correct" here is within 1 m / 3° (the accuracy against optimised poses is measured by wsdf-reloc-bench
+// --state, BENCHMARKS §13). Measured 2026-12-15 (geometric verification, defaults): 13 of 24 accepted,
+// all 13 within 1 m / 3° (0.02-0.62 m, 0.2-2.0°), none wrong; 9 s in RelWithDebInfo.
+constexpr int kMinCorrect = 11;
 constexpr int kMaxWrong = 0;
+constexpr double kCorrectM = 1.0;
+constexpr double kCorrectDeg = 3.0;
 
 TEST(RelocalisationCsail, SecondHalfQueriesFindTheFirstHalfMap) {
   const carmen::CarmenLog log =
@@ -30,10 +36,8 @@ TEST(RelocalisationCsail, SecondHalfQueriesFindTheFirstHalfMap) {
   const SlamSystemOptions options;
   const ReferenceRun run = BuildReferenceRun(log, options, /*slam=*/false, log.scans.size());
   ASSERT_GE(run.map_submaps.size(), 3u);
-  RelocaliserOptions reloc;
-  reloc.verification.max_range_m = 15.0;
-  reloc.verification.min_score = 0.5;
-  reloc.accept_score = 0.5;
+  RelocaliserOptions reloc;  // the defaults: geometric verification, windowed branch and bound
+  reloc.top_k = 13;
   Relocaliser relocaliser(vocabulary, reloc);
   for (const auto& [submap, T_global_grid] : run.map_submaps) relocaliser.AddSubmap(submap, T_global_grid);
   QueryMapOptions query_options;
@@ -41,15 +45,15 @@ TEST(RelocalisationCsail, SecondHalfQueriesFindTheFirstHalfMap) {
   query_options.point_spacing_m = 0.25;
   const QueryMapBuilder builder(query_options);
   RelocBenchOptions bench;
-  bench.query_every = 8;
-  bench.max_queries = 4;
+  bench.query_every = 4;
+  bench.max_queries = 24;
   const std::vector<std::size_t> queries = SelectQueries(run, bench);
-  ASSERT_GE(queries.size(), 4u);
+  ASSERT_GE(queries.size(), 24u);
   const std::vector<QueryOutcome> outcomes = RunQueries(log, run, queries, relocaliser, builder, bench);
   int correct = 0, wrong = 0;
   for (const QueryOutcome& o : outcomes) {
     if (o.result.status != RelocalisationStatus::kAccepted) continue;
-    if (o.error_m <= 0.3 && o.error_deg <= 3.0)
+    if (o.error_m <= kCorrectM && o.error_deg <= kCorrectDeg)
       ++correct;
     else
       ++wrong;
