@@ -42,9 +42,10 @@ struct RelocaliserOptions {
   BranchAndBoundOptions verification = DefaultVerificationOptions();
   bool refine = true;
   double max_refinement_correction_m = 0.3;
-  /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured on
-  /// CSAIL (BENCHMARKS §13): right RANSAC hypotheses score 0.31-0.74 (most above 0.45), wrong ones <= 0.39.
-  double accept_score = 0.45;
+  /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured
+  /// (BENCHMARKS §13): on CSAIL right RANSAC hypotheses score 0.31-0.74, wrong ones <= 0.39; but on aces two
+  /// wrong corridor matches scored 0.47, hence 0.5 (CSAIL success 61.4 % at 0.5 against 68.4 % at 0.45).
+  double accept_score = 0.5;
   /// Two accepted matches at distinct poses (farther apart than these) whose scores differ by less than the
   /// margin make the result ambiguous: the robot must move; no guess is returned.
   double ambiguity_margin = 0.03;

@@ -18,7 +18,8 @@ namespace {
 // second half are off by a steady 0.55-0.62 m around scans 1458-1490 (consecutive queries, same offset), so
 // "correct" here is within 1 m / 3° (the accuracy against optimised poses is measured by wsdf-reloc-bench
 // --state, BENCHMARKS §13). Measured 2026-12-15 (geometric verification, defaults): 13 of 24 accepted,
-// all 13 within 1 m / 3° (0.02-0.62 m, 0.2-2.0°), none wrong; 9 s in RelWithDebInfo.
+// all 13 within 1 m / 3° (0.02-0.62 m, 0.2-2.0°), none wrong; the same 13 / 0 at the final accept 0.5;
+// 7-12 s in RelWithDebInfo.
 constexpr int kMinCorrect = 11;
 constexpr int kMaxWrong = 0;
 constexpr double kCorrectM = 1.0;
