@@ -12,6 +12,7 @@
 #include "core/matching/branch_and_bound_scan_matcher.h"
 #include "core/matching/probability_grid.h"
 #include "core/relocalisation/bow_database.h"
+#include "core/relocalisation/geometric_verifier.h"
 #include "core/relocalisation/submap_feature_extractor.h"
 #include "core/relocalisation/vocabulary.h"
 #include "core/submaps/submap.h"
@@ -20,22 +21,40 @@ namespace wsdf {
 
 struct RelocaliserOptions {
   SubmapFeatureOptions features;
-  /// Database candidates verified per query (the highest bag-of-words scores).
-  int top_k = 5;
-  /// Verification: branch-and-bound over the whole candidate submap at every rotation (MatchFullWindow; the
-  /// window fields are unused), then refinement with the submap's own matcher (LM on its WSDF or GN on its
-  /// occupancy grid, as the back-end refines loop closures).
-  BranchAndBoundOptions verification;
+  /// Database candidates looked at per query (the highest bag-of-words scores).
+  int top_k = 10;
+  /// Geometric verification (on by default): each of the top-k candidates gets a RANSAC rigid transform
+  /// from the query's keypoints to its own (GeometricVerifier); candidates without one are skipped, the
+  /// others are ranked by their number of inliers and the best `max_verified` are searched by branch and
+  /// bound only in a small window (±hypothesis_window_m, ±hypothesis_window_rad) around the hypothesis.
+  /// Off: every top-k candidate is searched over its whole area at every rotation (MatchFullWindow).
+  bool geometric_verification = true;
+  GeometricVerificationOptions geometry;
+  int max_verified = 3;
+  /// ... and so is a candidate with fewer than min_inliers but at least this many and half the best's: a
+  /// look-alike of the best place (identical rooms) must be searched, or the ambiguity would go unseen.
+  int lookalike_min_inliers = 4;
+  double hypothesis_window_m = 1.0;
+  double hypothesis_window_rad = 0.17453292519943295;  // 10°
+  /// Branch and bound (its window fields are replaced by the hypothesis window), then refinement with the
+  /// submap's own matcher (LM on its WSDF or GN on its occupancy grid, as the back-end refines loop
+  /// closures).
+  BranchAndBoundOptions verification = DefaultVerificationOptions();
   bool refine = true;
   double max_refinement_correction_m = 0.3;
-  /// A verified match is accepted at this branch-and-bound score (mean probability) or above.
-  double accept_score = 0.6;
+  /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured
+  /// (BENCHMARKS §13): on CSAIL right RANSAC hypotheses score 0.31-0.74, wrong ones <= 0.39; but on aces two
+  /// wrong corridor matches scored 0.47, hence 0.5 (CSAIL success 61.4 % at 0.5 against 68.4 % at 0.45).
+  double accept_score = 0.5;
   /// Two accepted matches at distinct poses (farther apart than these) whose scores differ by less than the
   /// margin make the result ambiguous: the robot must move; no guess is returned.
   double ambiguity_margin = 0.03;
   double distinct_translation_m = 1.0;
   double distinct_rotation_rad = 0.17453292519943295;  // 10°
 
+  /// Points up to 15 m (fewer rotations for a full-window search), min score 0.4 (below accept_score, so
+  /// that a look-alike's score is seen by the ambiguity rule).
+  static BranchAndBoundOptions DefaultVerificationOptions();
   std::string Validate() const;
 };
 
@@ -43,21 +62,28 @@ enum class RelocalisationStatus { kAccepted, kAmbiguous, kNotFound };
 std::string_view ToString(RelocalisationStatus status);
 
 /// One verified database candidate.
-struct RelocalisationCandidate {
+struct VerifiedCandidate {
   int submap_id = 0;
-  double bow_score = 0.0;    ///< L1 bag-of-words score (0 for brute force).
-  bool found = false;        ///< Branch and bound reached its min_score.
-  double match_score = 0.0;  ///< Branch-and-bound score at the pose.
-  Pose2D T_global_sensor;    ///< Refined pose (meaningful when found).
+  double bow_score = 0.0;              ///< L1 bag-of-words score (0 for brute force).
+  std::size_t descriptor_matches = 0;  ///< Geometric verification: matches that passed the ratio test ...
+  std::size_t inliers = 0;             ///< ... and the inliers of the best RANSAC hypothesis.
+  bool has_hypothesis = false;         ///< RANSAC reached min_inliers.
+  Pose2D T_global_sensor_hypothesis;   ///< RANSAC's pose (meaningful when has_hypothesis).
+  bool searched = false;               ///< Branch and bound ran on this candidate.
+  bool found = false;                  ///< Branch and bound reached its min_score.
+  double match_score = 0.0;            ///< Branch-and-bound score at the pose.
+  Pose2D T_global_sensor;              ///< Refined pose (meaningful when found).
   double verify_ms = 0.0;
 };
 
 struct RelocalisationDiagnostics {
   std::size_t query_features = 0;
-  std::vector<RelocalisationCandidate> candidates;  ///< In database order (best bag-of-words score first).
-  double extract_ms = 0.0;                          ///< Features of the query map.
-  double bow_ms = 0.0;                              ///< Bag of words + database query.
-  double verify_ms = 0.0;                           ///< All branch-and-bound searches and refinements.
+  std::vector<VerifiedCandidate> candidates;  ///< In database order (best bag-of-words score first).
+  std::size_t skipped_no_hypothesis = 0;      ///< Candidates below min_inliers (look-alikes incl.).
+  double extract_ms = 0.0;                    ///< Features of the query map.
+  double bow_ms = 0.0;                        ///< Bag of words + database query.
+  double ransac_ms = 0.0;                     ///< Descriptor matching + RANSAC of all candidates.
+  double verify_ms = 0.0;                     ///< All branch-and-bound searches and refinements.
   double total_ms = 0.0;
 };
 
@@ -87,9 +113,10 @@ class Relocaliser {
   /// Adds a finished submap whose grid (local) frame sits at `T_global_grid`. Returns its feature count.
   std::size_t AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid);
 
-  /// `query_map`: the local map for the features; `points_sensor`: points in the frame of the sensor whose
-  /// global pose is wanted (typically the local map's points seen from its last scan).
-  RelocalisationResult Relocalise(const ProbabilityGrid& query_map,
+  /// `query_map`: the local map for the features; `T_local_sensor`: the pose in it of the sensor whose global
+  /// pose is wanted; `points_sensor`: points in that sensor's frame (typically the local map's points seen
+  /// from its last scan).
+  RelocalisationResult Relocalise(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
                                   std::span<const Eigen::Vector2d> points_sensor) const;
   /// Cartographer's way, for comparison: full-window branch and bound over every submap, same decision.
   RelocalisationResult RelocaliseBruteForce(std::span<const Eigen::Vector2d> points_sensor) const;
@@ -99,13 +126,16 @@ class Relocaliser {
 
  private:
   struct Entry;
-  RelocalisationCandidate Verify(const Entry& entry, double bow_score,
-                                 std::span<const Eigen::Vector2d> points_sensor) const;
+  const Entry* FindEntry(int submap_id) const;
+  /// Branch and bound (full window, or around `T_grid_sensor_guess`) and refinement into `candidate`.
+  void Verify(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor, bool full_window,
+              const Pose2D& T_grid_sensor_guess, VerifiedCandidate* candidate) const;
   void Decide(RelocalisationResult* result) const;
 
   std::shared_ptr<const Vocabulary> vocabulary_;
   RelocaliserOptions options_;
   SubmapFeatureExtractor extractor_;
+  GeometricVerifier verifier_;
   BowDatabase database_;
   std::vector<std::unique_ptr<Entry>> entries_;  // by database entry
 };

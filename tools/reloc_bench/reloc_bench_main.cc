@@ -5,6 +5,7 @@
 // queries from other logs count false relocalisations. Prints a JSON summary.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -20,6 +21,7 @@
 
 #include "core/relocalisation/vocabulary.h"
 #include "daemon/files/text_file_lines.h"
+#include "daemon/state/slam_state_file.h"
 #include "daemon/version/build_info.h"
 #include "tools/reloc_bench/relocalisation_benchmark.h"
 
@@ -34,7 +36,7 @@ double Percentile(std::vector<double> values, double fraction) {
 
 nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool brute) {
   std::size_t n = 0, accepted = 0, ambiguous = 0, ok_tight = 0, ok_loose = 0;
-  std::vector<double> times_ms, build_ms;
+  std::vector<double> times_ms, build_ms, cpu_ms;
   for (const wsdf::QueryOutcome& o : outcomes) {
     if (brute && !o.brute_force.has_value()) continue;
     const wsdf::RelocalisationResult& r = brute ? *o.brute_force : o.result;
@@ -46,6 +48,7 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
     ok_loose += e_m >= 0.0 && e_m <= 0.3 && e_deg <= 3.0;
     times_ms.push_back(r.diagnostics.total_ms);
     build_ms.push_back(o.build_ms);
+    if (!brute) cpu_ms.push_back(o.cpu_ms);
   }
   const double dn = n > 0 ? static_cast<double>(n) : 1.0;
   return {{"queries", n},
@@ -56,6 +59,7 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
           {"success_0.3m_3deg", static_cast<double>(ok_loose) / dn},
           {"wrong_accepted", accepted - ok_loose},
           {"time_ms", {{"median", Percentile(times_ms, 0.5)}, {"p95", Percentile(times_ms, 0.95)}}},
+          {"cpu_ms", {{"median", Percentile(cpu_ms, 0.5)}, {"p95", Percentile(cpu_ms, 0.95)}}},
           {"query_map_build_ms", {{"median", Percentile(build_ms, 0.5)}}}};
 }
 
@@ -71,7 +75,7 @@ int main(int argc, char** argv) {
   wsdf::RelocBenchOptions bench;
   wsdf::RelocaliserOptions reloc;
   reloc.verification.max_range_m = 15.0;
-  reloc.verification.min_score = 0.6;
+  reloc.verification.min_score = 0.4;
   std::size_t other_every = 10;
   app.add_option("log", log_path, "CARMEN log to build the map from")->required()->check(CLI::ExistingFile);
   app.add_option("--vocabulary", vocabulary_path, "Vocabulary file")->required()->check(CLI::ExistingFile);
@@ -92,12 +96,35 @@ int main(int argc, char** argv) {
   app.add_option("--max-range", reloc.verification.max_range_m, "Verification points up to this range, m");
   app.add_option("--margin", reloc.ambiguity_margin, "Ambiguity margin")->capture_default_str();
   app.add_option("--max-features", reloc.features.max_features, "Features per map")->capture_default_str();
+  app.add_flag("--unknown-as-free", reloc.features.unknown_as_free,
+               "Render unknown cells white (walls only)");
+  bool full_window = false;
+  app.add_flag("--full-window", full_window,
+               "No geometric verification: full-window branch and bound over the top-k (the old path)");
+  app.add_option("--max-verified", reloc.max_verified, "Candidates searched after RANSAC")
+      ->capture_default_str();
+  app.add_option("--min-inliers", reloc.geometry.min_inliers, "RANSAC inliers needed")->capture_default_str();
+  app.add_option("--inlier-radius", reloc.geometry.inlier_radius_m, "RANSAC inlier radius, m")
+      ->capture_default_str();
+  app.add_option("--ratio", reloc.geometry.ratio, "Descriptor ratio test")->capture_default_str();
+  app.add_option("--ransac-iterations", reloc.geometry.ransac_iterations,
+                 "RANSAC samples (all pairs if fewer)")
+      ->capture_default_str();
+  app.add_option("--max-hamming", reloc.geometry.max_hamming, "Descriptor distance limit")
+      ->capture_default_str();
+  app.add_option("--window-m", reloc.hypothesis_window_m, "Branch-and-bound window around the hypothesis, m")
+      ->capture_default_str();
   app.add_option("--other-logs", other_logs, "Logs whose queries must not relocalise in this map")
       ->check(CLI::ExistingFile);
   app.add_option("--other-every", other_every, "Every n-th scan of the other logs")->capture_default_str();
   app.add_flag("--front-end-only", front_end_only, "Reference run without the back-end (local frame)");
+  std::string state_path;
+  app.add_option("--state", state_path,
+                 "Instead of a SLAM run: a state saved by wsdf-offline LOG --slam --save-state FILE")
+      ->check(CLI::ExistingFile);
   app.add_option("--per-query", per_query_path, "Write one JSON line per query here");
   CLI11_PARSE(app, argc, argv);
+  reloc.geometric_verification = !full_window;
   if (const std::string e = reloc.Validate(); !e.empty()) {
     std::cerr << "wsdf-reloc-bench: " << e << "\n";
     return 2;
@@ -124,7 +151,17 @@ int main(int argc, char** argv) {
   }
   const wsdf::SlamSystemOptions slam_options;
   const auto map_start = std::chrono::steady_clock::now();
-  const wsdf::ReferenceRun run = wsdf::BuildReferenceRun(log, slam_options, !front_end_only, max_scans);
+  wsdf::ReferenceRun run;
+  if (state_path.empty()) {
+    run = wsdf::BuildReferenceRun(log, slam_options, !front_end_only, max_scans);
+  } else {
+    wsdf::SlamState state;
+    if (!wsdf::LoadSlamStateFile(state_path, slam_options.front_end, &state, &error)) {
+      std::cerr << "wsdf-reloc-bench: " << error << "\n";
+      return 1;
+    }
+    run = wsdf::ReferenceRunFromState(log, state);
+  }
   const double map_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - map_start).count();
   const auto db_start = std::chrono::steady_clock::now();
   wsdf::Relocaliser relocaliser(vocabulary, reloc);
@@ -192,14 +229,29 @@ int main(int argc, char** argv) {
                              {"total_ms", o.result.diagnostics.total_ms},
                              {"extract_ms", o.result.diagnostics.extract_ms},
                              {"verify_ms", o.result.diagnostics.verify_ms},
+                             {"ransac_ms", o.result.diagnostics.ransac_ms},
+                             {"cpu_ms", o.cpu_ms},
+                             {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
                              {"query_features", o.result.diagnostics.query_features}};
       nlohmann::json candidates = nlohmann::json::array();
-      for (const auto& c : o.result.diagnostics.candidates)
-        candidates.push_back({{"submap", c.submap_id},
-                              {"bow", c.bow_score},
-                              {"score", c.match_score},
-                              {"found", c.found},
-                              {"ms", c.verify_ms}});
+      for (const auto& c : o.result.diagnostics.candidates) {
+        nlohmann::json cj = {{"submap", c.submap_id},
+                             {"bow", c.bow_score},
+                             {"matches", c.descriptor_matches},
+                             {"inliers", c.inliers},
+                             {"hypothesis", c.has_hypothesis},
+                             {"searched", c.searched},
+                             {"score", c.match_score},
+                             {"found", c.found},
+                             {"ms", c.verify_ms}};
+        if (c.has_hypothesis && o.has_reference) {
+          const wsdf::Pose2D delta =
+              o.reference.inverse() * (c.T_global_sensor_hypothesis * bench.T_base_sensor.inverse());
+          cj["hypothesis_error_m"] = delta.translation().norm();
+          cj["hypothesis_error_deg"] = std::abs(delta.yaw()) * 57.29577951308232;
+        }
+        candidates.push_back(cj);
+      }
       line["candidates"] = candidates;
       if (o.brute_force.has_value())
         line["brute_force"] = {{"status", wsdf::ToString(o.brute_force->status)},
