@@ -12,6 +12,10 @@ state:
                                  # and run in localisation mode (the map is never written; save_map refused);
                                  # a missing/bad file stops the daemon before READY (exit 1). "" = map afresh.
                                  # Also `wsdf-slamd --load-state NAME`.
+  relocalisation_vocabulary: vocabulary/wsdf-orb-k10d3.voc  # localisation mode: a lost (or not yet
+                                 # localised) robot relocalises by appearance over the whole map with this
+                                 # bag-of-words vocabulary (relative to this file; config/vocabulary/README.md
+                                 # says how it was trained). "" = branch and bound over the submaps instead.
 
 lidar:                           # RoboSense LiDAR over UDP
   model: rs16                    # rs16 | helios16p

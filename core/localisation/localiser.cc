@@ -82,6 +82,15 @@ void Localiser::set_pose(const Pose2D& T_global_base) {
   status_ = LocalisationStatus::kTracking;
 }
 
+void Localiser::Forget() {
+  has_pose_ = false;
+  has_good_pose_ = false;
+  has_odometry_ = false;
+  bad_scans_ = 0;
+  confirming_ = 0;
+  status_ = LocalisationStatus::kUninitialised;
+}
+
 std::size_t Localiser::MemoryBytes() const {
   std::size_t bytes = 0;
   for (const ProbabilityGrid& grid : grids_) bytes += grid.MemoryBytes();

@@ -89,6 +89,9 @@ class Localiser {
   /// The robot is at `T_global_base` now (an operator's or a launch file's initial pose): tracking starts
   /// from there with the next scan.
   void set_pose(const Pose2D& T_global_base);
+  /// Forgets the pose (an operator's "relocalise"): the next scans search the whole map as at start. The
+  /// map, its grids and the candidate source (a bag-of-words database) are kept, so this costs nothing.
+  void Forget();
 
   /// Localises one scan; `T_odom_base` is the odometry pose at the scan's stamp, if any.
   LocalisationResult AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base);

@@ -80,6 +80,12 @@ struct StateConfig {
   /// localisation mode against it (the map is never written). A missing or bad file is an error before
   /// READY (exit code 2).
   std::string load_state;
+  /// Localisation mode: the bag-of-words vocabulary (core/relocalisation/) with which a lost or not yet
+  /// localised robot relocalises by appearance over the whole map (a lookup, RANSAC and one small
+  /// branch-and-bound window per candidate; docs/BENCHMARKS.md §13). Empty: branch and bound over the submaps
+  /// near the last good pose, or over every submap at start (seconds on a large map). Relative paths are
+  /// relative to the config file.
+  std::filesystem::path relocalisation_vocabulary;
 
   /// The file a save under `name` writes the state to, and the file `load_state` names.
   static std::string StateFileName(const std::string& name) { return name + ".wsdfstate"; }

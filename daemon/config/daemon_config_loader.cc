@@ -42,7 +42,7 @@ void CheckRange(YamlFields* fields, const std::string& key, int value, int lo, i
   }
 }
 
-void ReadState(YamlFields fields, StateConfig* state) {
+void ReadState(YamlFields fields, const std::filesystem::path& base_directory, StateConfig* state) {
   std::string directory = state->directory.string();
   fields.Read("directory", &directory);
   if (directory.empty()) fields.Error("directory", "must not be empty");
@@ -55,6 +55,11 @@ void ReadState(YamlFields fields, StateConfig* state) {
   fields.Read("load_state", &state->load_state);
   if (!state->load_state.empty() && !std::regex_match(state->load_state, std::regex("[A-Za-z0-9_-]{1,64}")))
     fields.Error("load_state", "expected a map name of 1 to 64 [A-Za-z0-9_-] (never a path), or \"\"");
+  std::string vocabulary = state->relocalisation_vocabulary.string();
+  fields.Read("relocalisation_vocabulary", &vocabulary);
+  state->relocalisation_vocabulary = vocabulary;
+  if (!vocabulary.empty() && state->relocalisation_vocabulary.is_relative())
+    state->relocalisation_vocabulary = base_directory / state->relocalisation_vocabulary;
   fields.Finish();
 }
 
@@ -235,7 +240,7 @@ std::optional<DaemonConfig> ParseDaemonConfig(std::string_view yaml_text,
   // The 2D scans the front-end gets are already in the base frame (the projection applied the mount).
   config.front_end.T_base_sensor = Pose2D();
   YamlFields top(root, "", errors);
-  ReadState(top.Child("state"), &config.state);
+  ReadState(top.Child("state"), base_directory, &config.state);
   ReadLidar(top.Child("lidar"), &config.lidar, &config.udp, errors);
   ReadProjection(top.Child("projection"), &config.projection, errors);
   ReadCan(top.Child("can"), base_directory, &config.can, errors);

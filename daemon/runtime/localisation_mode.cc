@@ -1,5 +1,7 @@
 #include "daemon/runtime/localisation_mode.h"
 
+#include <fstream>
+#include <iterator>
 #include <utility>
 
 #include "daemon/state/slam_state_file.h"
@@ -7,36 +9,68 @@
 namespace wsdf::runtime {
 namespace {
 
-void AddStats(const LocaliserStats& s, LocaliserStats* sum) {
-  sum->scans += s.scans;
-  sum->tracked += s.tracked;
-  sum->lost_episodes += s.lost_episodes;
-  sum->relocalisation_searches += s.relocalisation_searches;
-  sum->relocalisations += s.relocalisations;
-  sum->relocalisations_dropped += s.relocalisations_dropped;
+std::shared_ptr<const Vocabulary> LoadVocabulary(const std::filesystem::path& file, std::string* error) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    *error = file.string() + ": cannot open the relocalisation vocabulary";
+    return nullptr;
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto vocabulary = std::make_shared<Vocabulary>();
+  std::string parse_error;
+  if (!Vocabulary::Parse(bytes, vocabulary.get(), &parse_error)) {
+    *error = file.string() + ": " + parse_error;
+    return nullptr;
+  }
+  return vocabulary;
+}
+
+std::unique_ptr<Localiser> MakeLocaliser(const SlamState& map, const LocaliserOptions& options,
+                                         std::shared_ptr<const Vocabulary> vocabulary,
+                                         BowRelocalisationCandidateSource** bow) {
+  std::unique_ptr<RelocalisationCandidateSource> candidates;
+  if (vocabulary) {
+    auto source = std::make_unique<BowRelocalisationCandidateSource>(map, std::move(vocabulary),
+                                                                     BowRelocalisationOptions{});
+    *bow = source.get();
+    candidates = std::move(source);
+  }
+  return std::make_unique<Localiser>(map, options, std::move(candidates));
 }
 
 }  // namespace
-
 std::unique_ptr<LocalisationMode> LocalisationMode::Load(const std::filesystem::path& file,
                                                          const FrontEndOptions& configured,
                                                          const LocaliserOptions& options,
+                                                         const std::filesystem::path& vocabulary_file,
                                                          std::string* error) {
   if (const std::string invalid = options.Validate(); !invalid.empty()) {
     *error = "localiser options: " + invalid;
     return nullptr;
   }
+  std::shared_ptr<const Vocabulary> vocabulary;
+  if (!vocabulary_file.empty() && !(vocabulary = LoadVocabulary(vocabulary_file, error))) return nullptr;
   SlamState map;
   if (!LoadSlamStateFile(file, configured, &map, error)) return nullptr;
   if (map.submaps.empty()) {
     *error = file.string() + ": the saved map has no submap to localise against";
     return nullptr;
   }
-  return std::make_unique<LocalisationMode>(std::move(map), options);
+  return std::make_unique<LocalisationMode>(std::move(map), options, std::move(vocabulary));
 }
 
-LocalisationMode::LocalisationMode(SlamState map, const LocaliserOptions& options)
-    : map_(std::move(map)), options_(options), localiser_(std::make_unique<Localiser>(map_, options_)) {}
+LocalisationMode::LocalisationMode(SlamState map, const LocaliserOptions& options,
+                                   std::shared_ptr<const Vocabulary> vocabulary)
+    : map_(std::move(map)), options_(options) {
+  localiser_ = MakeLocaliser(map_, options_, std::move(vocabulary), &bow_);
+  if (bow_) database_build_ms_ = bow_->database_build_ms();
+}
+
+std::string LocalisationMode::RelocalisationDescription() const {
+  if (!bow_) return "relocalisation by branch and bound over the submaps (no vocabulary)";
+  return "relocalisation by appearance (bag of words over " + std::to_string(map_.submaps.size()) +
+         " submaps, database built in " + std::to_string(static_cast<int>(database_build_ms_)) + " ms)";
+}
 
 LocalisedPose LocalisationMode::AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base) {
   ApplyRequests();
@@ -45,6 +79,7 @@ LocalisedPose LocalisationMode::AddScan(const LaserScan& scan, const std::option
   out.state = StateFor(out.result);
   std::lock_guard lock(mutex_);
   stats_ = localiser_->stats();
+  if (bow_) bow_queries_ = bow_->queries();
   status_ = std::string(ToString(out.result.status));
   if (out.state == daemon::TrackingState::kRelocalised) ++relocalised_;
   return out;
@@ -58,14 +93,10 @@ void LocalisationMode::ApplyRequests() {
     std::swap(relocalise, relocalise_pending_);
     std::swap(set_pose, set_pose_pending_);
     T_map_base = pending_T_map_base_;
-    if (relocalise) {
-      AddStats(localiser_->stats(), &stats_done_);
-      stats_ = LocaliserStats{};
-    }
   }
   if (relocalise) {
-    // A fresh Localiser over the same (immutable, shared) submaps: no pose, so it searches the whole map.
-    localiser_ = std::make_unique<Localiser>(map_, options_);
+    // No pose: the next scans search the whole map; the grids and the database are kept.
+    localiser_->Forget();
     tracked_since_found_ = false;
   }
   if (set_pose) {
@@ -105,9 +136,9 @@ void LocalisationMode::RequestRelocalise() {
 
 nlohmann::json LocalisationMode::StatusJson() const {
   std::lock_guard lock(mutex_);
-  LocaliserStats total = stats_done_;
-  AddStats(stats_, &total);
+  const LocaliserStats& total = stats_;
   return {{"localiser_status", status_},
+          {"relocalisation", bow_ ? "bag_of_words" : "branch_and_bound"},
           {"map_submaps", map_.submaps.size()},
           {"map_nodes", map_.nodes.size()},
           {"scans", total.scans},
@@ -118,7 +149,9 @@ nlohmann::json LocalisationMode::StatusJson() const {
           {"relocalisations_dropped", total.relocalisations_dropped},
           {"found", relocalised_},
           {"set_pose_requests", set_pose_requests_},
-          {"relocalise_requests", relocalise_requests_}};
+          {"relocalise_requests", relocalise_requests_},
+          {"bow_queries", bow_queries_},
+          {"bow_database_build_ms", database_build_ms_}};
 }
 
 }  // namespace wsdf::runtime

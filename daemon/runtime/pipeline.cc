@@ -79,10 +79,12 @@ std::string Pipeline::LoadState() {
   const std::filesystem::path file =
       config_.state.directory / StateConfig::StateFileName(config_.state.load_state);
   std::string error;
-  localisation_ = LocalisationMode::Load(file, config_.front_end, LocaliserOptions{}, &error);
+  localisation_ = LocalisationMode::Load(file, config_.front_end, LocaliserOptions{},
+                                         config_.state.relocalisation_vocabulary, &error);
   if (!localisation_) return "state.load_state: " + error;
-  logger_->info("localisation mode: {} loaded ({} submaps, {} nodes); the map is never written",
-                file.string(), localisation_->map().submaps.size(), localisation_->map().nodes.size());
+  logger_->info("localisation mode: {} loaded ({} submaps, {} nodes); the map is never written; {}",
+                file.string(), localisation_->map().submaps.size(), localisation_->map().nodes.size(),
+                localisation_->RelocalisationDescription());
   return "";
 }
 

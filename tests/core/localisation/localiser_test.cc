@@ -121,6 +121,31 @@ TEST_P(LocaliserTest, FindsItselfWithoutAnInitialPose) {
   EXPECT_GE(found_at, 0);
 }
 
+TEST_P(LocaliserTest, ForgetSearchesTheWholeMapAgain) {
+  Localiser localiser(Map(GetParam()), LocaliserOptions{});
+  localiser.set_pose(TruthInMap(0));
+  std::mt19937 rng(17);
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_EQ(localiser.AddScan(ScanAt(i, &rng), TruthInMap(i)).status, LocalisationStatus::kTracking);
+  }
+  localiser.Forget();  // an operator's "relocalise"
+  EXPECT_EQ(localiser.status(), LocalisationStatus::kUninitialised);
+  const std::size_t searches = localiser.stats().relocalisation_searches;
+  int found_at = -1;
+  for (int k = 0; k < 10 && found_at < 0; ++k) {
+    // Without odometry, from a place 20 scans on: only a search can find it.
+    const LocalisationResult result = localiser.AddScan(ScanAt(25 + k, &rng), std::nullopt);
+    if (result.status == LocalisationStatus::kTracking) {
+      found_at = k;
+      EXPECT_LT((result.T_global_base.translation() - TruthInMap(25 + k).translation()).norm(), 0.1);
+    } else {
+      EXPECT_EQ(result.status, LocalisationStatus::kUninitialised);
+    }
+  }
+  EXPECT_GE(found_at, 0);
+  EXPECT_GT(localiser.stats().relocalisation_searches, searches);
+}
+
 INSTANTIATE_TEST_SUITE_P(BothFrontEnds, LocaliserTest,
                          ::testing::Values(FrontEndKind::kWsdfLm, FrontEndKind::kHectorGn));
 

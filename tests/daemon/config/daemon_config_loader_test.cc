@@ -59,6 +59,23 @@ TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(shipped->live_view.max_client_queue_bytes, defaults.live_view.max_client_queue_bytes);
   EXPECT_EQ(shipped->live_view.map_period_s, defaults.live_view.map_period_s);
   EXPECT_EQ(shipped->live_view.map_max_cells, defaults.live_view.map_max_cells);
+  // The one deliberate difference: the shipped file relocalises by appearance with the shipped vocabulary
+  // (relative to the config file), the built-in default (no file to point at) by branch and bound.
+  EXPECT_TRUE(defaults.state.relocalisation_vocabulary.empty());
+  EXPECT_EQ(shipped->state.relocalisation_vocabulary, kConfigDir / "vocabulary/wsdf-orb-k10d3.voc");
+  EXPECT_TRUE(std::filesystem::is_regular_file(shipped->state.relocalisation_vocabulary));
+}
+
+TEST(DaemonConfigLoaderTest, TheRelocalisationVocabularyIsRelativeToTheConfigFile) {
+  std::vector<std::string> errors;
+  const std::optional<DaemonConfig> relative = ParseDaemonConfig(
+      "can: {enabled: false}\nstate: {relocalisation_vocabulary: v/x.voc}\n", "/etc/wsdf-slam", &errors);
+  ASSERT_TRUE(relative) << Joined(errors);
+  EXPECT_EQ(relative->state.relocalisation_vocabulary, std::filesystem::path("/etc/wsdf-slam/v/x.voc"));
+  const std::optional<DaemonConfig> absolute = ParseDaemonConfig(
+      "can: {enabled: false}\nstate: {relocalisation_vocabulary: /opt/x.voc}\n", "/etc/wsdf-slam", &errors);
+  ASSERT_TRUE(absolute) << Joined(errors);
+  EXPECT_EQ(absolute->state.relocalisation_vocabulary, std::filesystem::path("/opt/x.voc"));
 }
 
 TEST(DaemonConfigLoaderTest, TheLiveViewSectionIsReadStrictly) {

@@ -644,6 +644,12 @@ def scenario_state_restart(args, work):
           % (version, payload, saved["state_submaps"], saved["state_nodes"]))
 
     localiser = Daemon(args, work, name="localisation")
+    # Relocalises by appearance, as the shipped config does (state.relocalisation_vocabulary).
+    with open(localiser.config) as f:
+        text = f.read()
+    with open(localiser.config, "w") as f:
+        f.write(text.replace("state: {directory: %s}" % localiser.state, "state: {directory: %s, relocalisation_vocabulary: %s}"
+                             % (localiser.state, os.path.join(args.source, "config/vocabulary/wsdf-orb-k10d3.voc"))))
     localiser.start(["--load-state", "last"])
     try:
         subscriber = Subscriber(localiser.pose_socket)
