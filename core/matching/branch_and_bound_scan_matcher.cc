@@ -34,10 +34,7 @@ struct BranchAndBoundScanMatcher::Search {
   BranchAndBoundDiagnostics* diagnostics = nullptr;
 
   std::int64_t Score(int depth, int angle, int dx, int dy) const {
-    std::int64_t sum = 0;
-    const Eigen::Vector2i offset(dx, dy);
-    for (const Eigen::Vector2i& cell : cells[static_cast<std::size_t>(angle)])
-      sum += stack->Value(depth, cell + offset);
+    const std::int64_t sum = stack->SumValues(depth, cells[static_cast<std::size_t>(angle)], {dx, dy});
     ++diagnostics->nodes_visited;
     if (depth == 0) ++diagnostics->leaves_scored;
     return sum;

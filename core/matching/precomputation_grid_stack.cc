@@ -38,6 +38,22 @@ PrecomputationGridStack::PrecomputationGridStack(const ProbabilityGrid& grid, in
   }
 }
 
+std::int64_t PrecomputationGridStack::SumValues(int depth, std::span<const Eigen::Vector2i> cells,
+                                                const Eigen::Vector2i& offset) const {
+  const Depth& d = depths_[static_cast<std::size_t>(depth)];
+  const int shift_x = offset.x() - d.origin_cell.x(), shift_y = offset.y() - d.origin_cell.y();
+  const auto width = static_cast<unsigned>(d.size_cells.x()),
+             height = static_cast<unsigned>(d.size_cells.y());
+  const std::uint8_t* values = d.values.data();
+  std::int64_t sum = 0;
+  for (const Eigen::Vector2i& cell : cells) {
+    // Negative coordinates wrap to large unsigned values: one comparison per axis checks both bounds.
+    const auto x = static_cast<unsigned>(cell.x() + shift_x), y = static_cast<unsigned>(cell.y() + shift_y);
+    if (x < width && y < height) sum += values[static_cast<std::size_t>(y) * width + x];
+  }
+  return sum;
+}
+
 std::size_t PrecomputationGridStack::MemoryBytes() const {
   std::size_t bytes = 0;
   for (const Depth& d : depths_) bytes += d.values.size();

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,6 +30,9 @@ class PrecomputationGridStack {
       return 0;
     return d.values[static_cast<std::size_t>(local.y() * d.size_cells.x() + local.x())];
   }
+  /// Σ Value(depth, cell + offset) over `cells`: the score of one branch-and-bound candidate (the hot loop).
+  std::int64_t SumValues(int depth, std::span<const Eigen::Vector2i> cells,
+                         const Eigen::Vector2i& offset) const;
   std::size_t MemoryBytes() const;
 
  private:

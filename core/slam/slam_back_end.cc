@@ -13,6 +13,7 @@ namespace wsdf {
 
 std::string SlamBackEndOptions::Validate() const {
   if (std::string error = loop_closure.Validate(); !error.empty()) return error;
+  if (std::string error = loop_closure_voxel_filter.Validate(); !error.empty()) return error;
   if (!(loop_closure_huber_scale > 0.0)) return "loop_closure_huber_scale must be > 0";
   if (max_optimizer_iterations < 1 || !(max_optimizer_time_s > 0.0)) return "optimizer budget must be > 0";
   if (!(loop_closure_search_distance_m >= 0.0)) return "loop_closure_search_distance_m must be >= 0";
@@ -69,7 +70,10 @@ std::size_t SlamBackEnd::ProcessQueue() {
         ++stats_.searches_skipped;
       }
     }
-    if (options_.release_node_points) std::vector<Eigen::Vector2d>().swap(nodes_[index].points_sensor);
+    if (options_.release_node_points) {
+      std::vector<Eigen::Vector2d>().swap(nodes_[index].points_sensor);
+      std::vector<Eigen::Vector2d>().swap(nodes_[index].coarse_points_sensor);
+    }
     if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) Optimize();
   }
   return queue.size();
@@ -107,6 +111,8 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   if (added.has_odometry) added.T_odom_base = *node.T_odom_base;
   added.T_base_sensor = node.T_base_sensor;
   added.points_sensor = std::move(node.points_sensor);
+  added.coarse_points_sensor =
+      AdaptiveVoxelFilter(options_.loop_closure_voxel_filter).Filter(added.points_sensor);
   const std::size_t index = nodes_.size();
   for (const std::shared_ptr<const Submap>& submap : node.submaps) {
     const SubmapId submap_id = SubmapNode(EnsureSubmapNode(submap));
@@ -168,7 +174,8 @@ bool SlamBackEnd::TryLoopClosure(std::size_t node_index, const FinishedSubmap& c
   const Submap& submap = *candidate.submap;
   const Pose2D T_global_sensor = graph_->ScanPose(ScanNode(node.id)) * node.T_base_sensor;
   const Pose2D initial_T_grid_sensor = T_global_grid(submap).inverse() * T_global_sensor;
-  const BranchAndBoundResult coarse = candidate.matcher->Match(initial_T_grid_sensor, node.points_sensor);
+  const BranchAndBoundResult coarse =
+      candidate.matcher->Match(initial_T_grid_sensor, node.coarse_points_sensor);
   if (!coarse.found) return false;
   const ScanMatchResult refined = submap.matcher().Match(node.points_sensor, coarse.T_map_sensor);
   if (!refined.usable()) return false;

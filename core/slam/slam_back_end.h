@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/matching/adaptive_voxel_filter.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
 #include "core/pose2d.h"
 #include "core/sensor_time.h"
@@ -27,6 +28,9 @@ struct SlamBackEndOptions {
   double max_optimizer_time_s = 5.0;
   /// Branch-and-bound window and minimum score for loop closure.
   BranchAndBoundOptions loop_closure;
+  /// The scan points branch-and-bound scores (the refinement uses the whole scan): Cartographer's
+  /// loop-closure voxel filter (0.9 m, at least 100 points).
+  AdaptiveVoxelFilterOptions loop_closure_voxel_filter;
   /// Candidates: finished submaps whose origin is within this distance of the scan's global estimate.
   double loop_closure_search_distance_m = 15.0;
   /// Budget per node: search loop closures for every n-th node only, against at most this many candidates
@@ -140,6 +144,7 @@ class SlamBackEnd {
     Pose2D T_odom_base;
     Pose2D T_base_sensor;
     std::vector<Eigen::Vector2d> points_sensor;
+    std::vector<Eigen::Vector2d> coarse_points_sensor;  // voxel-filtered, for branch-and-bound
   };
   struct FinishedSubmap {
     std::shared_ptr<const Submap> submap;

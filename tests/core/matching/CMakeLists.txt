@@ -1,5 +1,6 @@
 wsdf_add_gtest(NAME core_matching_tests
   SOURCES
+    adaptive_voxel_filter_test.cc
     branch_and_bound_scan_matcher_test.cc
     precomputation_grid_stack_test.cc
     probability_grid_test.cc

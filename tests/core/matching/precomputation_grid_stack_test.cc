@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -33,6 +34,27 @@ TEST(PrecomputationGridStack, EachDepthIsTheMaxOverItsWindow) {
     }
   }
   EXPECT_GT(stack.MemoryBytes(), grid.MemoryBytes() * (max_depth + 1));
+}
+
+// The hot-loop sum equals the sum of Value() over shifted cells, inside, on and beyond every border.
+TEST(PrecomputationGridStack, SumValuesEqualsTheSumOfValues) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> value(0, 255), coordinate(-40, 40);
+  ProbabilityGrid grid(0.05, Eigen::Vector2i(-9, 4), Eigen::Vector2i(19, 13));
+  for (int y = 0; y < 13; ++y)
+    for (int x = 0; x < 19; ++x)
+      grid.Set(Eigen::Vector2i(-9 + x, 4 + y), static_cast<std::uint8_t>(value(rng)));
+  const PrecomputationGridStack stack(grid, 3);
+  std::vector<Eigen::Vector2i> cells;
+  for (int i = 0; i < 200; ++i) cells.emplace_back(coordinate(rng), coordinate(rng));
+  for (int h = 0; h <= 3; ++h) {
+    for (const Eigen::Vector2i& offset :
+         {Eigen::Vector2i(0, 0), Eigen::Vector2i(-5, 7), Eigen::Vector2i(30, -30)}) {
+      std::int64_t expected = 0;
+      for (const Eigen::Vector2i& cell : cells) expected += stack.Value(h, cell + offset);
+      EXPECT_EQ(stack.SumValues(h, cells, offset), expected) << "depth " << h;
+    }
+  }
 }
 
 TEST(PrecomputationGridStack, EmptyGridReadsZero) {

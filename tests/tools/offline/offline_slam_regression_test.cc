@@ -47,7 +47,8 @@ TEST(CsailSlamPrefix, StaysWithinMeasuredBoundAndIsDeterministic) {
       stats.loop_closures_accepted, stats.loop_closures_tried, stats.submaps);
   EXPECT_EQ(result.all.matched, relations.size());
   EXPECT_GT(stats.loop_closures_accepted, 0u);
-  // Measured 2026-12-15: 0.0243 m / 0.413° over these 324 relations, 6 of 102 loop closures accepted.
+  // Measured 2026-12-15: 0.0243 m / 0.413° over these 324 relations, 6 of 102 loop closures accepted;
+  // with the voxel-filtered branch and bound (§9.1) 0.0243 m / 0.416°, 4 of 105.
   EXPECT_LT(result.all.translation_m.mean, 0.030);
   EXPECT_LT(result.all.rotation_deg.mean, 0.5);
 }
