@@ -7,6 +7,11 @@
 #include <utility>
 
 namespace wsdf {
+namespace {
+
+constexpr double kMaxIndex = 1e9;  // |voxel index| < 2^30: the key below cannot overflow
+
+}  // namespace
 
 std::string AdaptiveVoxelFilterOptions::Validate() const {
   if (!(max_length_m >= 0.0)) return "voxel filter max_length_m must be >= 0";
@@ -26,7 +31,9 @@ std::vector<Eigen::Vector2d> AdaptiveVoxelFilter::FilterWithLength(std::span<con
   keyed.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
-    if (!p.allFinite()) continue;
+    // Non-finite points, and points so far out that their voxel index would not fit, are dropped.
+    if (!p.allFinite() || std::abs(p.x()) / length_m > kMaxIndex || std::abs(p.y()) / length_m > kMaxIndex)
+      continue;
     const auto x = static_cast<std::int64_t>(std::floor(p.x() / length_m));
     const auto y = static_cast<std::int64_t>(std::floor(p.y() / length_m));
     keyed.emplace_back(x * 4294967311LL + y, i);  // a prime stride: distinct for |x|, |y| < 2^31

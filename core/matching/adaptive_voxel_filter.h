@@ -21,8 +21,9 @@ struct AdaptiveVoxelFilterOptions {
 
 /// Cartographer's adaptive voxel filter in 2D: keeps the first point (in input order) of every occupied
 /// square voxel, with the largest voxel edge ≤ max_length_m that still keeps min_num_points (found by
-/// binary search down to 1 % of max_length_m). Fewer points make each branch-and-bound score cheaper; the
-/// refinement still uses the whole scan. Deterministic; pure computation.
+/// binary search down to 1 % of max_length_m); non-finite points and points beyond 10⁹ voxels are dropped.
+/// Fewer points make each branch-and-bound score cheaper; the refinement still uses the whole scan.
+/// Deterministic; pure computation.
 class AdaptiveVoxelFilter {
  public:
   explicit AdaptiveVoxelFilter(const AdaptiveVoxelFilterOptions& options);

@@ -51,9 +51,9 @@ TEST(AdaptiveVoxelFilter, SmallScansAndDisabledFilterKeepEverything) {
   EXPECT_EQ(AdaptiveVoxelFilter(options).Filter(Wall()).size(), 1000u);
 }
 
-TEST(AdaptiveVoxelFilter, DropsNonFinitePoints) {
+TEST(AdaptiveVoxelFilter, DropsNonFiniteAndHugePoints) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<Eigen::Vector2d> points = {{nan, 0.0}, {1.0, 1.0}};
+  const std::vector<Eigen::Vector2d> points = {{nan, 0.0}, {1.0, 1.0}, {1e300, 0.0}, {0.0, -1e300}};
   const std::vector<Eigen::Vector2d> kept = AdaptiveVoxelFilter::FilterWithLength(points, 0.5);
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_EQ(kept[0], points[1]);
