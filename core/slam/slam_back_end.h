@@ -20,6 +20,15 @@ struct SlamState;   // core/slam/slam_state.h
 class PoseGraph2D;  // core/back_end/pose_graph_2d.h; forward-declared so that users of the back-end do not
                     // compile the pose graph's header.
 
+/// Loop closure's branch-and-bound options: the matcher's defaults, with scan points beyond 15 m left out of
+/// the search (they set the angular step δθ: 15 m instead of 30 m halves the rotations searched; on CSAIL,
+/// intel, aces and the drifting variants the accuracy stayed within 1 mm, docs/BENCHMARKS.md §9.1).
+inline BranchAndBoundOptions DefaultLoopClosureMatching() {
+  BranchAndBoundOptions options;
+  options.max_range_m = 15.0;
+  return options;
+}
+
 struct SlamBackEndOptions {
   /// Pose graph: Huber loss on loop closures with this scale (standard deviations), and the budget of each
   /// optimisation (whichever comes first; offline runs stay deterministic while the iteration limit binds).
@@ -27,7 +36,7 @@ struct SlamBackEndOptions {
   int max_optimizer_iterations = 20;
   double max_optimizer_time_s = 5.0;
   /// Branch-and-bound window and minimum score for loop closure.
-  BranchAndBoundOptions loop_closure;
+  BranchAndBoundOptions loop_closure = DefaultLoopClosureMatching();
   /// The scan points branch-and-bound scores (the refinement uses the whole scan): Cartographer's
   /// loop-closure voxel filter (0.9 m, at least 100 points).
   AdaptiveVoxelFilterOptions loop_closure_voxel_filter;
