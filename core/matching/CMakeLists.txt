@@ -1,4 +1,5 @@
 target_sources(wsdf_core PRIVATE
+  adaptive_voxel_filter.cc
   branch_and_bound_scan_matcher.cc
   gauss_newton_scan_matcher.cc
   hector_gn_matcher.cc

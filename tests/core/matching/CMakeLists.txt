@@ -1,8 +1,6 @@
 wsdf_add_gtest(NAME core_matching_tests
   SOURCES
-    gauss_newton_scan_matcher_test.cc
-    levenberg_marquardt_scan_matcher_test.cc
-    scan_normal_equations_test.cc
+    adaptive_voxel_filter_test.cc
     gauss_newton_scan_matcher_test.cc
     levenberg_marquardt_scan_matcher_test.cc
     scan_normal_equations_test.cc
