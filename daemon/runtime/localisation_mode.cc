@@ -1,21 +1,22 @@
 #include "daemon/runtime/localisation_mode.h"
 
-#include <fstream>
-#include <iterator>
+#include <exception>
 #include <utility>
 
+#include "daemon/files/text_file_lines.h"
 #include "daemon/state/slam_state_file.h"
 
 namespace wsdf::runtime {
 namespace {
 
 std::shared_ptr<const Vocabulary> LoadVocabulary(const std::filesystem::path& file, std::string* error) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    *error = file.string() + ": cannot open the relocalisation vocabulary";
+  std::string bytes;
+  try {
+    bytes = ReadTextFile(file);
+  } catch (const std::exception& e) {
+    *error = std::string("relocalisation vocabulary: ") + e.what();
     return nullptr;
   }
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   auto vocabulary = std::make_shared<Vocabulary>();
   std::string parse_error;
   if (!Vocabulary::Parse(bytes, vocabulary.get(), &parse_error)) {
