@@ -69,14 +69,16 @@ class Daemon:
                 # The synthesiser carries the CARMEN ranges on rings 7 and 8 (the -1/+1 deg lasers); the
                 # default height band tracks far worse on it (excerpt: 0.28 m / 6.8 deg vs 0.039 m / 1.5 deg
                 # on the relations), so the HIL runs select those rings, as the runtime's own tests do.
-                + "projection: {mode: ring_selection, rings: [7, 8]%s}\n" % (", " + args.projection if args.projection else "")
+                + "projection: {mode: ring_selection, rings: [7, 8]%s}\n" % (", " + getattr(args, "projection", None)
+                                                                 if getattr(args, "projection", None) else "")
                 + can_section
                 + "pose_server: {unix_socket_path: %s, tcp_enabled: false}\n" % self.pose_socket
                 # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
                 # A back-end queue for N x replays: loop-closure searches come in bursts (a node up to ~230 ms)
                 # that the default 256 scans (6 s at 4x) did not absorb on the whole log (574 dropped).
                 + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0,"
-                " back_end_queue_capacity: 4096%s}\n" % (", " + args.runtime if args.runtime else "")
+                " back_end_queue_capacity: 4096%s}\n" % (", " + getattr(args, "runtime", None)
+                                                  if getattr(args, "runtime", None) else "")
                 + extra
             )
         self.log = open(os.path.join(work, name + ".log"), "w")
@@ -567,9 +569,10 @@ def scenario_can_silent(args, work):
 
 
 def scenario_kill9_during_save(args, work):
-    """kill -9 while save_map rewrites a map leaves the previous map intact (valid files). 150 scans (~310
-    rotations): enough for finished submaps, so that every save also writes keep.wsdfstate."""
-    pcap, candump = synthesise(args, work, 55, 150, "k")
+    """kill -9 while save_map rewrites a map leaves the previous map intact (valid files). 250 scans (~530
+    rotations): enough for finished submaps whatever the run (150 were not always: a save before the first
+    submap finishes writes no state file), so that every save also writes keep.wsdfstate."""
+    pcap, candump = synthesise(args, work, 55, 250, "k")
     for attempt, delay_s in enumerate((0.0, 0.002, 0.01, 0.05)):
         daemon = Daemon(args, work, name="slamd%d" % attempt).start()
         try:
@@ -579,6 +582,7 @@ def scenario_kill9_during_save(args, work):
             if attempt == 0:
                 reply = client.request({"request": "save_map", "name": "keep"}, "SAVE_MAP", 30)
                 check(reply.get("class") == "SAVE_MAP", "save_map failed: %r" % reply)
+                check("state_file" in reply, "the first save wrote no state file (no finished submap): %r" % reply)
             before = check_map_files(daemon.state, "keep")
             state_before = check_state_file(os.path.join(daemon.state, "keep.wsdfstate"))
             client.send({"request": "save_map", "name": "keep"})
