@@ -1,9 +1,9 @@
 #include "daemon/config/daemon_config_loader.h"
+#include "daemon/files/map_name.h"
 
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <regex>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -48,12 +48,12 @@ void ReadState(YamlFields fields, const std::filesystem::path& base_directory, S
   if (directory.empty()) fields.Error("directory", "must not be empty");
   state->directory = directory;
   fields.Read("final_map_name", &state->final_map_name);
-  if (!std::regex_match(state->final_map_name, std::regex("[A-Za-z0-9_-]{1,64}")))
+  if (!daemon::IsValidMapName(state->final_map_name))
     fields.Error("final_map_name", "expected 1 to 64 of [A-Za-z0-9_-]");
   fields.Read("save_on_exit", &state->save_on_exit);
   fields.Read("save_state", &state->save_state);
   fields.Read("load_state", &state->load_state);
-  if (!state->load_state.empty() && !std::regex_match(state->load_state, std::regex("[A-Za-z0-9_-]{1,64}")))
+  if (!state->load_state.empty() && !daemon::IsValidMapName(state->load_state))
     fields.Error("load_state", "expected a map name of 1 to 64 [A-Za-z0-9_-] (never a path), or \"\"");
   std::string vocabulary = state->relocalisation_vocabulary.string();
   fields.Read("relocalisation_vocabulary", &vocabulary);

@@ -2,6 +2,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 target_sources(wsdf_daemon_lib PRIVATE
   evaluation_report.cc
+  map_name.cc
   output_set.cc
   relations_file.cc
   text_file_error.cc

@@ -1,7 +1,6 @@
 // wsdf-slamd: live RoboSense LiDAR + CAN odometry in, poses out (see config/wsdf-slamd.yaml,
 // systemd/wsdf-slamd.service and docs/PROTOCOL.md).
 #include <cstdio>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -9,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "daemon/config/daemon_config_loader.h"
+#include "daemon/files/map_name.h"
 #include "daemon/live_view/live_view_page.h"
 #include "daemon/live_view/live_view_server.h"
 #include "daemon/runtime/daemon_logging.h"
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
          "--load-state", load_state,
          "Overrides state.load_state: localise in the saved map NAME.wsdfstate of the state directory")
       ->check([](const std::string& name) {
-        return std::regex_match(name, std::regex("[A-Za-z0-9_-]{1,64}"))
+        return wsdf::daemon::IsValidMapName(name)
                    ? std::string()
                    : std::string("expected a map name of 1 to 64 [A-Za-z0-9_-], never a path");
       });

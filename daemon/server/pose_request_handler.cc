@@ -30,13 +30,6 @@ std::optional<double> NumberField(const json& request, const char* key, std::str
 
 }  // namespace
 
-bool IsValidMapName(std::string_view name) {
-  if (name.empty() || name.size() > 64) return false;
-  return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-}
-
 PoseRequestHandler::PoseRequestHandler(DaemonService* service, const PoseServerOptions& options,
                                        std::shared_ptr<PoseServerCounters> counters,
                                        boost::asio::any_io_executor executor)

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include <nlohmann/json.hpp>
+#include "daemon/files/map_name.h"
 #include "daemon/server/asio_includes.h"
 
 #include "daemon/server/daemon_service.h"
@@ -50,8 +51,5 @@ class PoseRequestHandler {
   std::shared_ptr<PoseServerCounters> counters_;
   boost::asio::any_io_executor executor_;
 };
-
-/// True for a map name the protocol accepts: 1..64 of [A-Za-z0-9_-] (never a path).
-bool IsValidMapName(std::string_view name);
 
 }  // namespace wsdf::daemon
