@@ -74,7 +74,13 @@ void BackEndWorker::Run() {
     // Saves see every scan queued before them: drain the scans first.
     while (scans_.TryPop(&scan)) Consume(std::move(scan));
     if (scans_.closed() && scans_.size() == 0 && !finished_) Finish();
-    while (saves_.TryPop(&save)) Save(save);
+    while (saves_.TryPop(&save)) {
+      // The final save is queued after the scans were closed, possibly after the check above in this same
+      // pass: it must still see every scan and the finished state (all submaps, the final optimisation).
+      while (scans_.TryPop(&scan)) Consume(std::move(scan));
+      if (scans_.closed() && scans_.size() == 0 && !finished_) Finish();
+      Save(save);
+    }
     if (!got_scan && scans_.closed() && saves_.closed() && scans_.size() == 0 && saves_.size() == 0) return;
   }
 }
