@@ -16,19 +16,15 @@ case ${1:-} in
     WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     # Without the package test (a package of sanitizer builds is no use) and without the HIL label: those
-    # replay recordings at 1-4x into the real daemon and expect it to keep up, which the front-end at -O0 + ASan
-    # does not. PipelineTest.* stay out too: they wait until the pipeline has consumed what was sent, but at
-    # -O0 + ASan the CAN input still looks silent by wall clock (mode lidar_only_can_silent; to fix). The
-    # daemon runs under ASan in DaemonProcessTest and the server and runtime unit tests.
-    # Also without the slowest searches, so that CI stays inside its budget (each runs in the other two
-    # suites): SlamLoop (~200 s each at -O0 + ASan), NeverPrunesTheOptimum (~190 s), the CSAIL --slam prefix,
-    # the CSAIL relocalisation guard (38 s optimised), the Relocaliser's synthetic rooms (~170 s each) and the
-    # Localiser's synthetic drives (35-200+ s each);
-    # the saved-state tests (each first builds a synthetic SLAM state: 150+ s each under ASan; to fix: a
-    # smaller state); the same code runs under ASan in the shorter slam, matching, back-end and
-    # relocalisation tests, and the state loader in its fuzz target.
+    # replay recordings at 1-4x into the real daemon and expect it to keep up, which an ASan build does not
+    # promise. The daemon runs under ASan in DaemonProcessTest, PipelineTest and the server and runtime unit
+    # tests. Also without the longest searches, so that CI stays inside its budget (each runs in the default
+    # suite; measured at -O0, not yet re-measured at -O1): SlamLoop (~200 s each at -O0), NeverPrunesTheOptimum
+    # (~190 s), the CSAIL --slam prefix and the CSAIL relocalisation guard (whole-log front-end runs). The
+    # same code runs under ASan in the shorter slam, matching, localisation, relocalisation and saved-state
+    # tests (5-25 s each at -O1), and the state loader in its fuzz target.
     ctest_args=(-LE 'package|hil'
-                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|Relocaliser\..*|BothFrontEnds/LocaliserTest\..*|LocaliserCandidates\..*|NearbySubmapsCandidateSource\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*|PipelineTest\..*|(BothFrontEnds/)?SlamStateCodec(Errors)?\..*|SlamStateFile\..*)$')
+                -E '^(SynthCli\.WholeCsailLog|RelocalisationCsail\..*|BothFrontEnds/SlamLoop\..*|BranchAndBoundScanMatcher\.NeverPrunesTheOptimum|CsailSlamPrefix\..*)$')
     ;;
   --release)
     shift
