@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Builds wsdf-slam and runs the whole test suite with CTest, then names the tests that skipped.
-# Usage: scripts/test.sh            (build/ , RelWithDebInfo)
-#        scripts/test.sh --sanitize (build-asan/, Debug, AddressSanitizer + UndefinedBehaviorSanitizer;
+# Usage: scripts/test.sh            (build/, Release -O3 as packagers build it: every test, including the
+#                                    hardware-in-loop replays and the `package` test, which builds the .deb)
+#        scripts/test.sh --sanitize (build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer at -O1;
 #                                    without the `package` test: a package of sanitizer builds is no use)
-#        scripts/test.sh --release  (build-release/, Release as packagers build it, install prefix /usr as
-#                                    in the Debian package; the `package` test builds and checks the .deb)
+#        scripts/test.sh --release  (build-release/, Release with install prefix /usr as in the Debian
+#                                    package, the tree scripts/package.sh uses; CI does not run it: the default
+#                                    suite is the same build type)
 # Extra arguments go to ctest (e.g. -R OutputSet).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,7 +15,10 @@ case ${1:-} in
   --sanitize)
     shift
     build_dir=$root/build-asan
-    WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF
+    # -O1, as the sanitizers' own documentation advises: a reasonable speed with exact stack traces
+    # (-fno-omit-frame-pointer); -O0 made the long searches 10-20x slower than the optimised build.
+    WSDF_BUILD_TYPE=Debug "$root/scripts/build.sh" "$build_dir" -DWSDF_SANITIZE=ON -DWSDF_BUILD_BENCHMARKS=OFF \
+      "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" "-DCMAKE_C_FLAGS_DEBUG=-g -O1"
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     # Without the package test (a package of sanitizer builds is no use) and without the HIL label: those
     # replay recordings at 1-4x into the real daemon and expect it to keep up, which an ASan build does not
@@ -31,7 +36,7 @@ case ${1:-} in
     build_dir=$root/build-release
     WSDF_BUILD_TYPE=Release "$root/scripts/build.sh" "$build_dir" -DCMAKE_INSTALL_PREFIX=/usr \
       -DWSDF_BUILD_BENCHMARKS=OFF
-    ctest_args=(-LE hil -E '^SynthCli\.WholeCsailLog$')  # the HIL tests run in the RelWithDebInfo suite
+    ctest_args=(-LE hil -E '^SynthCli\.WholeCsailLog$')  # the HIL tests run in the default suite
     ;;
   *)
     build_dir=$root/build
