@@ -207,6 +207,23 @@ TEST_F(PipelineTest, ABadStateFileIsRefusedBeforeAnySocketOpens) {
   EXPECT_NE(absent.LoadState().find("absent.wsdfstate: cannot open"), std::string::npos);
 }
 
+TEST_F(PipelineTest, ABadRelocalisationVocabularyIsRefusedBeforeAnySocketOpens) {
+  std::filesystem::create_directories(dir_ / "state");
+  std::ofstream(dir_ / "garbage.voc", std::ios::binary) << "not a vocabulary\n";
+  DaemonConfig garbage_config = Config(true, false, "any");
+  garbage_config.state.relocalisation_vocabulary = dir_ / "garbage.voc";
+  Pipeline garbage(garbage_config, Logger());
+  const std::string error = garbage.LoadState();
+  EXPECT_NE(error.find("state.load_state:"), std::string::npos) << error;
+  EXPECT_NE(error.find("garbage.voc"), std::string::npos) << error;
+  EXPECT_EQ(garbage.Start(), error);
+  EXPECT_EQ(garbage.msop_port(), 0);  // no socket was opened
+  DaemonConfig absent_config = Config(true, false, "any");
+  absent_config.state.relocalisation_vocabulary = dir_ / "absent.voc";
+  Pipeline absent(absent_config, Logger());
+  EXPECT_NE(absent.LoadState().find("absent.voc"), std::string::npos);
+}
+
 TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {
   Pipeline pipeline(Config(true, true), Logger());
   ASSERT_EQ(pipeline.Start(), "");
