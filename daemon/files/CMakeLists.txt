@@ -10,3 +10,8 @@ target_sources(wsdf_daemon_lib PRIVATE
   tum_trajectory_file.cc
 )
 target_link_libraries(wsdf_daemon_lib PUBLIC nlohmann_json::nlohmann_json)
+
+# Reading a relocalisation vocabulary file: apart, so that only what relocalises links OpenCV.
+add_library(wsdf_vocabulary_file STATIC vocabulary_file.cc)
+target_link_libraries(wsdf_vocabulary_file PUBLIC wsdf_daemon_lib wsdf_relocalisation)
+wsdf_target_options(wsdf_vocabulary_file)

@@ -20,6 +20,6 @@ target_sources(wsdf_runtime_lib PRIVATE
   time_ordering_stage.cc
 )
 target_include_directories(wsdf_runtime_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wsdf_runtime_lib PUBLIC wsdf_daemon_lib wsdf_core wsdf_relocalisation wsdf_drivers PkgConfig::SYSTEMD
+target_link_libraries(wsdf_runtime_lib PUBLIC wsdf_daemon_lib wsdf_vocabulary_file wsdf_core wsdf_relocalisation wsdf_drivers PkgConfig::SYSTEMD
                       Threads::Threads)
 wsdf_target_options(wsdf_runtime_lib)

@@ -1,30 +1,12 @@
 #include "daemon/runtime/localisation_mode.h"
 
-#include <exception>
 #include <utility>
 
-#include "daemon/files/text_file_lines.h"
+#include "daemon/files/vocabulary_file.h"
 #include "daemon/state/slam_state_file.h"
 
 namespace wsdf::runtime {
 namespace {
-
-std::shared_ptr<const Vocabulary> LoadVocabulary(const std::filesystem::path& file, std::string* error) {
-  std::string bytes;
-  try {
-    bytes = ReadTextFile(file);
-  } catch (const std::exception& e) {
-    *error = std::string("relocalisation vocabulary: ") + e.what();
-    return nullptr;
-  }
-  auto vocabulary = std::make_shared<Vocabulary>();
-  std::string parse_error;
-  if (!Vocabulary::Parse(bytes, vocabulary.get(), &parse_error)) {
-    *error = file.string() + ": " + parse_error;
-    return nullptr;
-  }
-  return vocabulary;
-}
 
 std::unique_ptr<Localiser> MakeLocaliser(const SlamState& map, const LocaliserOptions& options,
                                          std::shared_ptr<const Vocabulary> vocabulary,
@@ -50,7 +32,10 @@ std::unique_ptr<LocalisationMode> LocalisationMode::Load(const std::filesystem::
     return nullptr;
   }
   std::shared_ptr<const Vocabulary> vocabulary;
-  if (!vocabulary_file.empty() && !(vocabulary = LoadVocabulary(vocabulary_file, error))) return nullptr;
+  if (!vocabulary_file.empty() && !(vocabulary = LoadVocabularyFile(vocabulary_file, error))) {
+    *error = "relocalisation vocabulary: " + *error;
+    return nullptr;
+  }
   SlamState map;
   if (!LoadSlamStateFile(file, configured, &map, error)) return nullptr;
   if (map.submaps.empty()) {

@@ -15,6 +15,7 @@
 #include "core/slam/slam_system.h"
 #include "daemon/files/text_file_lines.h"
 #include "daemon/files/tum_trajectory_file.h"
+#include "daemon/files/vocabulary_file.h"
 #include "daemon/state/slam_state_file.h"
 #include "tools/offline/localisation_offline_runner.h"
 
@@ -89,16 +90,10 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
   double database_build_ms = -1.0;
   std::size_t database_words = 0;
   if (!command.relocalise_vocabulary.empty()) {
-    auto vocabulary = std::make_shared<Vocabulary>();
-    std::string bytes;
-    try {
-      bytes = ReadTextFile(command.relocalise_vocabulary);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "wsdf-offline: %s\n", e.what());
-      return 2;
-    }
-    if (!Vocabulary::Parse(bytes, vocabulary.get(), &error)) {
-      std::fprintf(stderr, "wsdf-offline: %s: %s\n", command.relocalise_vocabulary.c_str(), error.c_str());
+    const std::shared_ptr<const Vocabulary> vocabulary =
+        LoadVocabularyFile(command.relocalise_vocabulary, &error);
+    if (!vocabulary) {
+      std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
       return 2;
     }
     database_words = vocabulary->num_words();

@@ -5,6 +5,6 @@ target_link_libraries(wsdf_reloc_bench PUBLIC wsdf_relocalisation wsdf_drivers)
 wsdf_target_options(wsdf_reloc_bench)
 
 add_executable(wsdf-reloc-bench reloc_bench_main.cc)
-target_link_libraries(wsdf-reloc-bench PRIVATE wsdf_reloc_bench wsdf_daemon_lib wsdf_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(wsdf-reloc-bench PRIVATE wsdf_reloc_bench wsdf_daemon_lib wsdf_vocabulary_file wsdf_build_info CLI11::CLI11 nlohmann_json::nlohmann_json)
 wsdf_target_options(wsdf-reloc-bench)
 wsdf_install_program(wsdf-reloc-bench)

@@ -21,6 +21,7 @@
 
 #include "core/relocalisation/vocabulary.h"
 #include "daemon/files/text_file_lines.h"
+#include "daemon/files/vocabulary_file.h"
 #include "daemon/state/slam_state_file.h"
 #include "daemon/version/build_info.h"
 #include "tools/reloc_bench/relocalisation_benchmark.h"
@@ -129,17 +130,11 @@ int main(int argc, char** argv) {
     std::cerr << "wsdf-reloc-bench: " << e << "\n";
     return 2;
   }
-  std::string bytes;
-  try {
-    bytes = wsdf::ReadTextFile(vocabulary_path);  // reads the whole file as bytes
-  } catch (const std::exception& e) {
-    std::cerr << "wsdf-reloc-bench: " << e.what() << "\n";
-    return 1;
-  }
-  auto vocabulary = std::make_shared<wsdf::Vocabulary>();
   std::string error;
-  if (!wsdf::Vocabulary::Parse(bytes, vocabulary.get(), &error)) {
-    std::cerr << "wsdf-reloc-bench: " << vocabulary_path << ": " << error << "\n";
+  const std::shared_ptr<const wsdf::Vocabulary> vocabulary =
+      wsdf::LoadVocabularyFile(vocabulary_path, &error);
+  if (!vocabulary) {
+    std::cerr << "wsdf-reloc-bench: " << error << "\n";
     return 1;
   }
   wsdf::carmen::CarmenLog log;
