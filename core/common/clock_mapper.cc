@@ -14,6 +14,8 @@ std::string ClockMapperOptions::Validate() const {
     return "min_span_s must be in [0, window_s)";
   if (!positive(jump_threshold_s)) return "jump_threshold_s must be > 0";
   if (jump_confirm_samples < 1) return "jump_confirm_samples must be >= 1";
+  if (!std::isfinite(jump_confirm_span_s) || jump_confirm_span_s < 0.0 || jump_confirm_span_s >= window_s)
+    return "jump_confirm_span_s must be in [0, window_s)";
   if (!positive(max_extrapolation_s)) return "max_extrapolation_s must be > 0";
   return "";
 }
@@ -39,7 +41,8 @@ void ClockMapper::AddSample(SensorTime source, SensorTime target) {
   if (fit_ && std::abs(Residual(pair)) > options_.jump_threshold_s) {
     ++stats_.outliers;
     pending_outliers_.push_back(pair);
-    if (pending_outliers_.size() >= options_.jump_confirm_samples) {
+    const double span_s = ToSeconds(pending_outliers_.back().source - pending_outliers_.front().source);
+    if (pending_outliers_.size() >= options_.jump_confirm_samples && span_s >= options_.jump_confirm_span_s) {
       // The target clock stepped (or the source did): the old line no longer holds.
       ++stats_.resets;
       window_.swap(pending_outliers_);

@@ -21,8 +21,11 @@ struct ClockMapperOptions {
   double min_span_s = 0.5;
   /// A pair this far (target clock, seconds) from the fit's prediction is an outlier ...
   double jump_threshold_s = 0.25;
-  /// ... and this many outliers in a row are a clock jump: the fit restarts from them.
+  /// ... and this many outliers in a row, spanning at least jump_confirm_span_s of the source clock, are a
+  /// clock jump: the fit restarts from them. The span tells a step of the clock, which persists, from a
+  /// burst of late pairs (a sender or a network that stalled and then caught up), which ends.
   std::size_t jump_confirm_samples = 3;
+  double jump_confirm_span_s = 0.1;
   /// Map() refuses source times further than this past the newest pair, seconds (a stale fit).
   double max_extrapolation_s = 1.0;
 

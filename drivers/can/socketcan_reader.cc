@@ -16,6 +16,7 @@
 
 #include "drivers/can/can_frame_bytes.h"
 #include "drivers/can/can_receive_metadata.h"
+#include "drivers/socket/kernel_receive_stamp.h"
 
 namespace wsdf::can {
 namespace {
@@ -100,9 +101,8 @@ std::unique_ptr<SocketCanReader> SocketCanReader::Open(const SocketCanOptions& o
 }
 
 SocketCanReader::SocketCanReader(int fd) : fd_(fd) {
-  const int one = 1;
   // Best effort: a socket that refuses still works, frames are then stamped with clock_gettime.
-  (void)setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
+  (void)EnableKernelReceiveStamps(fd_);
 }
 
 SocketCanReader::~SocketCanReader() {

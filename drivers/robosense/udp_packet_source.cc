@@ -1,6 +1,12 @@
 #include "drivers/robosense/udp_packet_source.h"
 
+#include <sys/socket.h>
+#include <sys/uio.h>
+
+#include <cerrno>
 #include <cmath>
+#include <ctime>
+#include <optional>
 #include <utility>
 
 #pragma GCC diagnostic push
@@ -9,9 +15,16 @@
 #include <boost/asio/ip/multicast.hpp>
 #pragma GCC diagnostic pop
 
+#include "drivers/socket/kernel_receive_stamp.h"
+
 namespace wsdf {
 namespace asio = boost::asio;
 using asio::ip::udp;
+
+namespace {
+/// Datagrams read per wake-up of one socket before the other sockets get their turn.
+constexpr int kMaxDatagramsPerWake = 64;
+}  // namespace
 
 std::string UdpSourceOptions::Validate() const {
   boost::system::error_code error;
@@ -48,6 +61,8 @@ std::string UdpPacketSource::OpenChannel(std::uint16_t port, Channel* channel) {
     channel->socket.set_option(asio::socket_base::receive_buffer_size(options_.receive_buffer_bytes), error);
   }
   if (!error) channel->socket.bind(endpoint, error);
+  // Best effort: without it datagrams are stamped when read (counted in stats().host_stamped).
+  if (!error) (void)EnableKernelReceiveStamps(channel->socket.native_handle());
   if (!error && !options_.multicast_group.empty()) {
     channel->socket.set_option(
         asio::ip::multicast::join_group(asio::ip::make_address_v4(options_.multicast_group)), error);
@@ -91,25 +106,52 @@ std::uint16_t UdpPacketSource::bound_port(std::size_t index) const {
 }
 
 void UdpPacketSource::Receive(Channel* channel, bool is_data_channel) {
-  channel->socket.async_receive_from(
-      asio::buffer(channel->buffer), channel->sender,
-      [this, channel, is_data_channel](const boost::system::error_code& error, std::size_t bytes) {
-        if (error == asio::error::operation_aborted || !running_) return;
-        if (error) {
-          ++stats_.receive_errors;
-        } else {
-          const SensorTime now(std::chrono::duration_cast<SensorDuration>(
-              std::chrono::system_clock::now().time_since_epoch()));
-          ++stats_.datagrams;
-          stats_.bytes += bytes;
-          if (is_data_channel) {
-            last_data_ = std::chrono::steady_clock::now();
-            SetStatus(UdpSourceStatus::kReceiving);
-          }
-          on_packet_(now, channel->port, std::span<const std::uint8_t>(channel->buffer.data(), bytes));
-        }
-        Receive(channel, is_data_channel);
-      });
+  channel->socket.async_wait(udp::socket::wait_read,
+                             [this, channel, is_data_channel](const boost::system::error_code& error) {
+                               if (error == asio::error::operation_aborted || !running_) return;
+                               if (error) {
+                                 ++stats_.receive_errors;
+                               } else {
+                                 // What is queued, in order; bounded so that a flooded port cannot starve the
+                                 // other one.
+                                 for (int i = 0; i < kMaxDatagramsPerWake && running_; ++i) {
+                                   if (!ReceiveQueued(channel, is_data_channel)) break;
+                                 }
+                               }
+                               if (running_) Receive(channel, is_data_channel);
+                             });
+}
+
+bool UdpPacketSource::ReceiveQueued(Channel* channel, bool is_data_channel) {
+  iovec data{channel->buffer.data(), channel->buffer.size()};
+  alignas(cmsghdr) std::array<std::uint8_t, CMSG_SPACE(sizeof(timespec)) + 64> control{};
+  msghdr message{};
+  message.msg_iov = &data;
+  message.msg_iovlen = 1;
+  message.msg_control = control.data();
+  message.msg_controllen = control.size();
+  const ssize_t bytes = ::recvmsg(channel->socket.native_handle(), &message, MSG_DONTWAIT);
+  if (bytes < 0) {
+    if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++stats_.receive_errors;
+    return false;
+  }
+  // The kernel's receive time: a datagram that waited in the socket while this thread was busy or
+  // descheduled keeps the time it arrived (the LiDAR clock fit and host-stamped frames depend on it).
+  std::optional<SensorTime> stamp = ReadKernelReceiveStamp(message);
+  if (!stamp) {
+    ++stats_.host_stamped;
+    stamp = SensorTime(
+        std::chrono::duration_cast<SensorDuration>(std::chrono::system_clock::now().time_since_epoch()));
+  }
+  ++stats_.datagrams;
+  stats_.bytes += static_cast<std::uint64_t>(bytes);
+  if (is_data_channel) {
+    last_data_ = std::chrono::steady_clock::now();
+    SetStatus(UdpSourceStatus::kReceiving);
+  }
+  on_packet_(*stamp, channel->port,
+             std::span<const std::uint8_t>(channel->buffer.data(), static_cast<std::size_t>(bytes)));
+  return true;
 }
 
 void UdpPacketSource::ArmTimer() {

@@ -47,10 +47,13 @@ struct UdpSourceStats {
   std::atomic<std::uint64_t> bytes{0};
   std::atomic<std::uint64_t> receive_errors{0};  ///< Failed receive calls (socket errors).
   std::atomic<std::uint64_t> timeouts{0};        ///< Transitions into kTimeout.
+  /// Datagrams without a kernel receive time (SO_TIMESTAMPNS refused): stamped when read instead.
+  std::atomic<std::uint64_t> host_stamped{0};
 };
 
 /// Receives UDP datagrams with Boost.Asio on one socket per port and hands them, stamped with the
-/// host's system clock at reception, to a callback. Callbacks run on the thread(s) running the
+/// kernel's receive time (SO_TIMESTAMPNS, CLOCK_REALTIME; the host clock when read where the kernel gives
+/// none), to a callback. Callbacks run on the thread(s) running the
 /// io_context: run it on one thread if the consumer (e.g. RoboSenseDriver) is not thread-safe.
 /// Start()/Stop() must be called from the io_context's thread or before/after it runs.
 class UdpPacketSource {
@@ -79,13 +82,14 @@ class UdpPacketSource {
   struct Channel {
     explicit Channel(boost::asio::io_context& io) : socket(io) {}
     boost::asio::ip::udp::socket socket;
-    boost::asio::ip::udp::endpoint sender;
     std::array<std::uint8_t, 65536> buffer{};
     std::uint16_t port = 0;
   };
 
   std::string OpenChannel(std::uint16_t port, Channel* channel);
   void Receive(Channel* channel, bool is_data_channel);
+  /// Reads one queued datagram (non-blocking) and delivers it; false when none is queued or on an error.
+  bool ReceiveQueued(Channel* channel, bool is_data_channel);
   void ArmTimer();
   void SetStatus(UdpSourceStatus status);
 

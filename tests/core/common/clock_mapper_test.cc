@@ -82,7 +82,10 @@ TEST(ClockMapperTest, AJumpOfTheDeviceClockRestartsTheFit) {
   // The device clock steps forward by 5 s (a PTP step, or a new log segment).
   Feed(&mapper, 4.0, 200, 0.02, 5.0, 1.0);
   EXPECT_EQ(mapper.stats().resets, 1U);
-  EXPECT_EQ(mapper.stats().outliers, options.jump_confirm_samples);
+  // Confirmed once the outliers span jump_confirm_span_s (0.1 s: 6 pairs 20 ms apart), not before.
+  EXPECT_GE(mapper.stats().outliers, options.jump_confirm_samples);
+  EXPECT_GE(mapper.stats().outliers, 6U);
+  EXPECT_LE(mapper.stats().outliers, 7U);
   ASSERT_TRUE(mapper.fit());
   EXPECT_NEAR(MappedSeconds(&mapper, kHost0_s + 7.5), kDevice0_s + 12.5, 1e-5);
 }
@@ -95,6 +98,21 @@ TEST(ClockMapperTest, ASingleOutlierDoesNotRestartTheFit) {
   EXPECT_EQ(mapper.stats().outliers, 1U);
   EXPECT_EQ(mapper.stats().resets, 0U);
   EXPECT_NEAR(MappedSeconds(&mapper, kHost0_s + 4.8), kDevice0_s + 4.8, 1e-5);
+}
+
+TEST(ClockMapperTest, ABurstOfLatePairsDoesNotRestartTheFit) {
+  ClockMapper mapper{ClockMapperOptions{}};
+  Feed(&mapper, 0.0, 200, 0.02, 0.0, 1.0);  // 4 s
+  // The sender stalled for 0.4 s and then sent what it owed at once: 20 pairs received within 4 ms,
+  // each up to 0.4 s later than the line predicts (far more than jump_threshold_s).
+  for (int i = 0; i < 20; ++i)
+    mapper.AddSample(At(kHost0_s + 4.4 + 0.0002 * i), At(kDevice0_s + 4.0 + 0.02 * i));
+  Feed(&mapper, 4.41, 50, 0.02, 0.0, 1.0);  // on time again
+  EXPECT_GE(mapper.stats().outliers, 3U);
+  EXPECT_EQ(mapper.stats().resets, 0U);
+  // The mapping goes on (no hold for a new fit). The late pairs within jump_threshold_s were kept and pull
+  // the line by ~16 ms until the window forgets them.
+  EXPECT_NEAR(MappedSeconds(&mapper, kHost0_s + 5.0), kDevice0_s + 5.0, 0.025);
 }
 
 TEST(ClockMapperTest, TooFewSamplesGiveNoMapping) {
@@ -138,6 +156,9 @@ TEST(ClockMapperTest, InvalidOptionsAreNamed) {
   options = ClockMapperOptions{};
   options.min_span_s = options.window_s;
   EXPECT_NE(options.Validate().find("min_span_s"), std::string::npos);
+  options = ClockMapperOptions{};
+  options.jump_confirm_span_s = -1.0;
+  EXPECT_NE(options.Validate().find("jump_confirm_span_s"), std::string::npos);
   EXPECT_EQ(ClockMapperOptions{}.Validate(), "");
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <thread>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -83,6 +84,37 @@ TEST(UdpPacketSourceTest, AllLoopbackPacketsArriveDecoded) {
   EXPECT_EQ(driver->stats().packet_gaps, 0u);
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[1].points.size(), 75u * robosense::kPointsPerPacket);
+}
+
+TEST(UdpPacketSourceTest, ADatagramThatWaitedInTheSocketKeepsItsArrivalTime) {
+  asio::io_context io;
+  std::vector<SensorTime> stamps;
+  UdpPacketSource source(
+      io, LoopbackOptions(),
+      [&](SensorTime t, std::uint16_t, std::span<const std::uint8_t>) { stamps.push_back(t); });
+  ASSERT_EQ(source.Start(), "");
+  const auto now = [] {
+    return SensorTime(
+        std::chrono::duration_cast<SensorDuration>(std::chrono::system_clock::now().time_since_epoch()));
+  };
+  // Linux turns receive stamping on in deferred work once a socket asks for it: a datagram that arrives
+  // before that is stamped when read. A daemon's sockets are open long before that matters; here, wait.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  udp::socket sender(io, udp::endpoint(udp::v4(), 0));
+  const SensorTime sent = now();
+  sender.send_to(asio::buffer(MsopPacket(0)),
+                 udp::endpoint(asio::ip::make_address("127.0.0.1"), source.bound_port(0)));
+  // The receiving thread is late by 300 ms (descheduled, or busy with the previous frame).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const SensorTime read = now();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (stamps.empty() && std::chrono::steady_clock::now() < deadline)
+    io.run_one_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(stamps.size(), 1u);
+  EXPECT_EQ(source.stats().host_stamped, 0u);
+  EXPECT_GE(stamps[0], sent - std::chrono::milliseconds(1));
+  // Stamped when it arrived, not when it was read 300 ms later.
+  EXPECT_LT(stamps[0], read - std::chrono::milliseconds(150));
 }
 
 TEST(UdpPacketSourceTest, ReportsTimeoutWhenNoDataArrives) {

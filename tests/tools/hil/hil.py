@@ -183,8 +183,13 @@ class Subscriber(threading.Thread):
         self.client.close()
 
     def max_gap_s(self, skip_first=0):
+        return self.max_gap(skip_first)[0]
+
+    def max_gap(self, skip_first=0):
+        """(the longest gap between consecutive poses, s; when it ended, s after the first pose kept)."""
         times = [t for t, _ in self.poses[skip_first:]]
-        return max((b - a for a, b in zip(times, times[1:])), default=0.0)
+        gaps = [(b - a, b - times[0]) for a, b in zip(times, times[1:])]
+        return max(gaps, default=(0.0, 0.0))
 
 
 TOOLS = {"wsdf-replay": "tools/replay/wsdf-replay", "wsdf-retime-tum": "tools/replay/wsdf-retime-tum",
@@ -421,7 +426,9 @@ def scenario_excerpt_1x(args, work):
         check_garbage_requests(daemon)
         subscriber.stop()
         lost = drops(st, out)
-        gap = subscriber.max_gap_s(skip_first=1)
+        gap, gap_at = subscriber.max_gap(skip_first=1)
+        print("1x: longest pose gap ends %.3f s after the second pose; CAN clock %s; odometry wait %s"
+              % (gap_at, json.dumps(st["can"].get("clock")), json.dumps(st["projection"]["odometry_wait"])))
         print("1x: %d scans, %d poses, max pose gap %.3f s (bound %.2f s), daemon CPU %.2f %% of one core "
               "(user+sys %.2f s / wall %.2f s), rejected datagrams %d, drops %s, latency p50 %.2f ms p99 %.2f ms"
               % (scans, len(subscriber.poses), gap, GAP_BOUND_1X_S, 100 * cpu / wall, cpu, wall,
