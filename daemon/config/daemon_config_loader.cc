@@ -143,6 +143,7 @@ void ReadProjection(YamlFields fields, runtime::SensorToScanOptions* options,
   deskew.Read("pose_sample_interval_s", &p.deskew.pose_sample_interval_s);
   deskew.Finish();
   fields.Read("max_extrapolation_s", &options->max_extrapolation_s);
+  fields.Read("odometry_slack_s", &options->odometry_slack_s);
   int min_points = static_cast<int>(options->min_binned_points);
   fields.Read("min_binned_points", &min_points);
   CheckRange(&fields, "min_binned_points", min_points, 0, 1000000);

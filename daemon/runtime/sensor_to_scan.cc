@@ -60,7 +60,8 @@ std::optional<Pose2D> SensorToScan::OdometryAt(SensorTime stamp) {
 bool SensorToScan::OdometryCovers(SensorTime stamp) const {
   if (!integrator_) return false;
   const std::optional<odometry::TimedPose> latest = integrator_->Latest();
-  return latest && latest->stamp >= stamp;
+  const SensorDuration slack(std::llround(options_.odometry_slack_s * 1e9));
+  return latest && latest->stamp + slack >= stamp;
 }
 
 SensorTime SensorToScan::OdometryNeededUntil(const LidarFrame& frame) const {

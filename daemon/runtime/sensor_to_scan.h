@@ -65,11 +65,12 @@ class SensorToScan {
   /// odometry); nullopt without odometry there.
   std::optional<Pose2D> OdometryAt(SensorTime stamp);
 
-  /// True when the odometry reaches `stamp` (a wheel sample at or after it was integrated), so that poses
-  /// up to `stamp` are interpolated and no longer change with later CAN frames. Always false without a CAN
-  /// configuration. The daemon and wsdf-offline project a frame only once this holds for
-  /// OdometryNeededUntil(frame) (or the CAN input is given up on), so that both make the same scan from it
-  /// whatever the order in which the two streams arrived.
+  /// True when the odometry reaches `stamp` up to options.odometry_slack_s (a wheel sample at or after
+  /// `stamp` - slack was integrated): poses up to `stamp` are interpolated or extrapolated at most the slack,
+  /// and with slack 0 no longer change with later CAN frames. Always false without a CAN configuration. The
+  /// daemon and wsdf-offline project a frame only once this holds for OdometryNeededUntil(frame) (or the CAN
+  /// input is given up on), so that both make the same scan from it whatever the order in which the two
+  /// streams arrived.
   bool OdometryCovers(SensorTime stamp) const;
 
   /// The latest time at which projecting `frame` queries the odometry: its last point (the scan's stamp)

@@ -15,6 +15,13 @@ struct SensorToScanOptions {
   /// Odometry poses are extrapolated at the newest odometry velocity for at most this long past the newest
   /// wheel sample (CAN messages of the frame's last milliseconds may still be in flight), seconds.
   double max_extrapolation_s = 0.05;
+  /// The odometry covers a frame (OdometryCovers) when its newest sample is at most this far before the
+  /// frame's last point; the rest is extrapolated at the newest velocity. One period of a 100 Hz wheel
+  /// message plus a margin, so that a frame is projected at once instead of waiting up to a period for the
+  /// next sample (constant-velocity error over 12 ms: ~0.1 mm at 1 m/s², ~0.01° at 3 rad/s²). 0 = wait for a
+  /// sample at or past the last point: the same scan whatever CAN arrives later (bit-equal to wsdf-offline),
+  /// at up to one odometry period more latency. Seconds, at most max_extrapolation_s.
+  double odometry_slack_s = 0.012;
   /// Frames with fewer points than this in bins are not turned into scans (counted), e.g. the partial
   /// first rotation of a stream or a frame of a LiDAR that lost most packets.
   std::uint64_t min_binned_points = 100;
@@ -24,6 +31,8 @@ struct SensorToScanOptions {
     if (std::string error = projection.Validate(); !error.empty()) return "projection: " + error;
     if (!std::isfinite(max_extrapolation_s) || max_extrapolation_s < 0.0 || max_extrapolation_s > 1.0)
       return "max_extrapolation_s must be in [0, 1]";
+    if (!std::isfinite(odometry_slack_s) || odometry_slack_s < 0.0 || odometry_slack_s > max_extrapolation_s)
+      return "odometry_slack_s must be in [0, max_extrapolation_s]";
     return "";
   }
 };

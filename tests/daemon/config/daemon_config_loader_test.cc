@@ -48,6 +48,7 @@ TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
   EXPECT_EQ(shipped->projection.projection.beams, defaults.projection.projection.beams);
   EXPECT_EQ(shipped->projection.projection.z_min_m, defaults.projection.projection.z_min_m);
   EXPECT_EQ(shipped->projection.max_extrapolation_s, defaults.projection.max_extrapolation_s);
+  EXPECT_EQ(shipped->projection.odometry_slack_s, defaults.projection.odometry_slack_s);
   EXPECT_EQ(shipped->pose_server.tcp_port, defaults.pose_server.tcp_port);
   EXPECT_EQ(shipped->pose_server.max_clients, defaults.pose_server.max_clients);
   EXPECT_EQ(shipped->state.final_map_name, defaults.state.final_map_name);
@@ -130,6 +131,7 @@ TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
       {"projection: {rings: [7, 80]}", "projection.rings"},
       {"projection: {mode: sideways}", "projection.mode"},
       {"projection: {z_min_m: 3.0, z_max_m: 1.0}", "projection:"},
+      {"projection: {odometry_slack_s: 0.2}", "odometry_slack_s"},
       {"state: {final_map_name: ../etc}", "state.final_map_name"},
       {"state: {load_state: /var/lib/x.wsdfstate}", "state.load_state"},
       {"state: {load_state: last.wsdfstate}", "state.load_state"},

@@ -193,16 +193,23 @@ TEST_F(SensorToScanSynthTest, OdometryIsExtrapolatedOnlyAShortWayPastTheNewestCa
   EXPECT_GE(stage.stats().extrapolated_poses, 1u);
 }
 
-TEST_F(SensorToScanSynthTest, AFrameCoveredByTheOdometryGivesTheSameScanWhateverCanCameLater) {
-  // The rule the daemon's OdometryWaitBuffer and wsdf-offline follow: project a frame once the odometry
-  // covers its last point. Then CAN frames received later (a LiDAR packet delayed, a CAN burst) do not
-  // change the scan: de-skew and T_odom_base are interpolated, never extrapolated.
-  const std::vector<LidarFrame> frames = ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16);
-  const std::vector<can::CanFrame> can_frames = ReadCan();
-  ASSERT_GE(frames.size(), 30u);
-  SensorToScan just_covered(RingSelection(), &*can_);
-  std::size_t next_can = 0;
+/// Projects every frame once `covered` says the odometry covers it (CAN fed up to then), and compares
+/// each scan with the one made with half a second more CAN received first: the frames compared, the
+/// largest differences of T_odom_base, and of the bins with a return in both scans those whose ranges
+/// differ by more than 5 cm (a de-skew difference can move another return into a bin).
+struct CoverComparison {
   std::size_t compared = 0;
+  double max_yaw_rad = 0.0, max_xy_m = 0.0;
+  std::size_t bins_both = 0, bins_differing = 0;
+  std::uint64_t extrapolated_poses = 0;
+};
+
+CoverComparison CompareWithLaterCan(const SensorToScanOptions& options, const CanConfig& can,
+                                    const std::vector<LidarFrame>& frames,
+                                    const std::vector<can::CanFrame>& can_frames) {
+  CoverComparison result;
+  SensorToScan just_covered(options, &can);
+  std::size_t next_can = 0;
   for (std::size_t f = 1; f < frames.size(); ++f) {
     const SensorTime last_point = just_covered.OdometryNeededUntil(frames[f]);
     EXPECT_GT(last_point, frames[f].stamp);
@@ -211,24 +218,71 @@ TEST_F(SensorToScanSynthTest, AFrameCoveredByTheOdometryGivesTheSameScanWhatever
     if (next_can == can_frames.size()) break;
     EXPECT_TRUE(just_covered.OdometryCovers(last_point));
     // The same stream, with half a second more of CAN received before the frame.
-    SensorToScan ahead(RingSelection(), &*can_);
+    SensorToScan ahead(options, &can);
     for (const can::CanFrame& frame : can_frames) {
       if (frame.stamp > last_point + std::chrono::milliseconds(500)) break;
       ahead.AddCanFrame(frame);
     }
     ProjectedScan a, b;
     const bool made = just_covered.AddLidarFrame(frames[f], &a);
-    ASSERT_EQ(made, ahead.AddLidarFrame(frames[f], &b));
+    EXPECT_EQ(made, ahead.AddLidarFrame(frames[f], &b));
     if (!made) continue;
-    ASSERT_TRUE(a.T_odom_base && b.T_odom_base);
+    EXPECT_TRUE(a.T_odom_base && b.T_odom_base);
+    if (!a.T_odom_base || !b.T_odom_base) continue;
     EXPECT_EQ(a.scan.stamp, b.scan.stamp);
-    EXPECT_EQ(a.T_odom_base->x(), b.T_odom_base->x()) << "frame " << f;
-    EXPECT_EQ(a.T_odom_base->yaw(), b.T_odom_base->yaw()) << "frame " << f;
-    EXPECT_EQ(a.scan.ranges_m, b.scan.ranges_m) << "frame " << f;
-    ++compared;
+    const Pose2D d = b.T_odom_base->inverse() * *a.T_odom_base;
+    result.max_xy_m = std::max(result.max_xy_m, std::hypot(d.x(), d.y()));
+    result.max_yaw_rad = std::max(result.max_yaw_rad, std::abs(d.yaw()));
+    EXPECT_EQ(a.scan.ranges_m.size(), b.scan.ranges_m.size());
+    for (std::size_t i = 0; i < std::min(a.scan.ranges_m.size(), b.scan.ranges_m.size()); ++i) {
+      const double ra = a.scan.ranges_m[i], rb = b.scan.ranges_m[i];
+      if (ra >= a.scan.range_max_m || rb >= b.scan.range_max_m) continue;
+      ++result.bins_both;
+      if (std::abs(ra - rb) > 0.05) ++result.bins_differing;
+    }
+    ++result.compared;
   }
-  EXPECT_EQ(just_covered.stats().extrapolated_poses, 0u);
-  EXPECT_GE(compared, 20u);
+  result.extrapolated_poses = just_covered.stats().extrapolated_poses;
+  return result;
+}
+
+TEST_F(SensorToScanSynthTest, AFrameCoveredByTheOdometryGivesTheSameScanWhateverCanCameLater) {
+  // With odometry_slack_s 0, the rule the daemon's OdometryWaitBuffer and wsdf-offline follow: project a
+  // frame once the odometry reaches its last point. Then CAN frames received later (a LiDAR packet
+  // delayed, a CAN burst) do not change the scan: de-skew and T_odom_base are interpolated, never
+  // extrapolated.
+  SensorToScanOptions options = RingSelection();
+  options.odometry_slack_s = 0.0;
+  const CoverComparison c = CompareWithLaterCan(
+      options, *can_, ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16), ReadCan());
+  EXPECT_EQ(c.extrapolated_poses, 0u);
+  EXPECT_GE(c.compared, 20u);
+  EXPECT_EQ(c.max_xy_m, 0.0);
+  EXPECT_EQ(c.max_yaw_rad, 0.0);
+  EXPECT_GT(c.bins_both, 1000u);
+  EXPECT_EQ(c.bins_differing, 0u);
+}
+
+TEST_F(SensorToScanSynthTest, TheDefaultSlackExtrapolatesAtMostOnePeriodAndChangesTheScanByLittle) {
+  // The default (12 ms): a frame is projected once the newest wheel sample is at most that far before its
+  // last point, without waiting for the next 100 Hz sample. What CAN comes later changes the scan by the
+  // error of a constant-velocity extrapolation over < 12 ms, here in a turn of the robot (scans 55..74)
+  // whose synthesised wheel speeds step where the CARMEN odometry does (measured: 0.8 mm, 0.36 deg at the
+  // scan's last point; 0.5 % of the bins).
+  const SensorToScanOptions options = RingSelection();
+  ASSERT_GT(options.odometry_slack_s, 0.01);
+  const CoverComparison c = CompareWithLaterCan(
+      options, *can_, ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16), ReadCan());
+  std::printf(
+      "compared %zu, extrapolated %llu poses; largest differences %.6f m, %.4f deg; bins %zu of %zu\n",
+      c.compared, static_cast<unsigned long long>(c.extrapolated_poses), c.max_xy_m,
+      c.max_yaw_rad * 180.0 / std::numbers::pi, c.bins_differing, c.bins_both);
+  EXPECT_GE(c.compared, 20u);
+  EXPECT_GT(c.extrapolated_poses, 0u);  // It did not wait: the last points' poses were extrapolated.
+  EXPECT_LT(c.max_xy_m, 0.005);
+  EXPECT_LT(c.max_yaw_rad, 0.5 * std::numbers::pi / 180.0);
+  EXPECT_GT(c.bins_both, 1000u);
+  EXPECT_LT(static_cast<double>(c.bins_differing), 0.02 * static_cast<double>(c.bins_both));
 }
 
 }  // namespace
