@@ -306,14 +306,20 @@ bool Vocabulary::Parse(std::string_view bytes, Vocabulary* vocabulary, std::stri
     }
   }
   if (leaves != num_words) return Fail(error, "vocabulary word count does not match its leaves");
-  // Children after their parent bounds the descent; also require every non-root node to have one parent so
-  // that depth is bounded by the node count.
+  // Children after their parent bounds the descent. Every non-root node must have exactly one parent: then
+  // following parents strictly lowers the index down to the root, so every node is reachable from it (a
+  // tree), and a descent from the root ends at a checked leaf, never at an unchecked node (e.g. a root
+  // without children beside orphaned leaves).
   std::vector<std::uint8_t> parents(num_nodes, 0);
   for (const VocabularyNode& node : parsed.nodes_)
     for (std::uint32_t c = node.first_child; c < node.first_child + node.num_children; ++c)
       if (++parents[c] > 1)
         return Fail(error,
                     std::string("vocabulary node ").append(std::to_string(c)).append(" has two parents"));
+  for (std::uint32_t n = 1; n < num_nodes; ++n)
+    if (parents[n] == 0)
+      return Fail(error,
+                  std::string("vocabulary node ").append(std::to_string(n)).append(" is not in the tree"));
   parsed.num_words_ = num_words;
   *vocabulary = std::move(parsed);
   return true;

@@ -1,8 +1,10 @@
 #include "core/relocalisation/vocabulary.h"
 
+#include <cstdint>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include "tests/core/relocalisation/relocalisation_test_world.h"
 
@@ -85,6 +87,23 @@ TEST(Vocabulary, RefusesCorruptBytes) {
   EXPECT_FALSE(Vocabulary::Parse(version, &parsed, &error));
   EXPECT_NE(error.find("version"), std::string::npos) << error;
   EXPECT_TRUE(parsed.empty()) << "a refused file leaves the output untouched";
+}
+
+TEST(Vocabulary, RefusesNodesOutsideTheTree) {
+  // Found by vocabulary_fuzzer: a root without children beside leaves that no node points to parsed, and
+  // WordOf() then returned the root's unchecked word (out of range). Every node must be reachable.
+  std::string bytes = SmallVocabulary(3).Serialize();
+  constexpr std::size_t kHeaderBytes = 28, kRootChildren = kHeaderBytes + 36;
+  for (std::size_t i = 0; i < 4; ++i) bytes[kRootChildren + i] = 0;  // root.num_children = 0
+  const std::size_t body = bytes.size() - 4;
+  const auto crc = static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(body)));
+  for (std::size_t i = 0; i < 4; ++i) bytes[body + i] = static_cast<char>((crc >> (8 * i)) & 0xffu);
+  Vocabulary parsed;
+  std::string error;
+  EXPECT_FALSE(Vocabulary::Parse(bytes, &parsed, &error));
+  EXPECT_NE(error.find("not in the tree"), std::string::npos) << error;
+  EXPECT_TRUE(parsed.empty());
 }
 
 TEST(Vocabulary, EmptyTrainingGivesAnEmptyVocabulary) {
