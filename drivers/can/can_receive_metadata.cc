@@ -1,7 +1,6 @@
 #include "drivers/can/can_receive_metadata.h"
 
 #include <cstdint>
-#include <cstring>
 
 #include "drivers/socket/kernel_receive_stamp.h"
 
@@ -14,10 +13,7 @@ CanReceiveMetadata ParseCanReceiveMetadata(const msghdr& message) {
   for (cmsghdr* header = CMSG_FIRSTHDR(&copy); header != nullptr; header = CMSG_NXTHDR(&copy, header)) {
     if (header->cmsg_level != SOL_SOCKET || header->cmsg_type != SO_RXQ_OVFL) continue;
     std::uint32_t drops = 0;
-    if (header->cmsg_len >= CMSG_LEN(sizeof drops)) {
-      std::memcpy(&drops, CMSG_DATA(header), sizeof drops);
-      metadata.drop_count = drops;
-    }
+    if (ReadControlPayload(*header, &drops)) metadata.drop_count = drops;
   }
   metadata.stamp = ReadKernelReceiveStamp(message);
   return metadata;

@@ -3,20 +3,9 @@
 #include <sys/time.h>
 
 #include <cstdint>
-#include <cstring>
 #include <ctime>
 
 namespace wsdf {
-namespace {
-
-template <typename T>
-bool ReadPayload(const cmsghdr& header, T* value) {
-  if (header.cmsg_len < CMSG_LEN(sizeof(T))) return false;
-  std::memcpy(value, CMSG_DATA(&header), sizeof(T));
-  return true;
-}
-
-}  // namespace
 
 std::optional<SensorTime> ReadKernelReceiveStamp(const msghdr& message) {
   std::optional<SensorTime> stamp;
@@ -25,11 +14,11 @@ std::optional<SensorTime> ReadKernelReceiveStamp(const msghdr& message) {
     if (header->cmsg_level != SOL_SOCKET) continue;
     if (header->cmsg_type == SCM_TIMESTAMPNS) {
       timespec ts{};
-      if (ReadPayload(*header, &ts))
+      if (ReadControlPayload(*header, &ts))
         return SensorTime(SensorDuration(std::int64_t{ts.tv_sec} * 1'000'000'000 + ts.tv_nsec));
     } else if (header->cmsg_type == SCM_TIMESTAMP && !stamp) {
       timeval tv{};
-      if (ReadPayload(*header, &tv))
+      if (ReadControlPayload(*header, &tv))
         stamp = SensorTime(SensorDuration(std::int64_t{tv.tv_sec} * 1'000'000'000 + tv.tv_usec * 1000));
     }
   }

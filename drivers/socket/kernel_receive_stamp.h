@@ -2,11 +2,21 @@
 
 #include <sys/socket.h>
 
+#include <cstring>
 #include <optional>
 
 #include "core/common/sensor_time.h"
 
 namespace wsdf {
+
+/// Copies the payload of one control message of a `recvmsg` result into `value`; false (nothing copied)
+/// when the payload is shorter than T.
+template <typename T>
+bool ReadControlPayload(const cmsghdr& header, T* value) {
+  if (header.cmsg_len < CMSG_LEN(sizeof(T))) return false;
+  std::memcpy(value, CMSG_DATA(&header), sizeof(T));
+  return true;
+}
 
 /// The kernel's receive time (CLOCK_REALTIME) of a `recvmsg` result: SCM_TIMESTAMPNS, or SCM_TIMESTAMP (µs)
 /// when only that came; nullopt when neither is attached (SO_TIMESTAMPNS not enabled) or the payload is
