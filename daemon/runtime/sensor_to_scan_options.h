@@ -18,7 +18,8 @@ struct SensorToScanOptions {
   /// The odometry covers a frame (OdometryCovers) when its newest sample is at most this far before the
   /// frame's last point; the rest is extrapolated at the newest velocity. One period of a 100 Hz wheel
   /// message plus a margin, so that a frame is projected at once instead of waiting up to a period for the
-  /// next sample (constant-velocity error over 12 ms: ~0.1 mm at 1 m/s², ~0.01° at 3 rad/s²). 0 = wait for a
+  /// next sample (constant-velocity error over 12 ms: ~0.1 mm at 1 m/s², ~0.01° at 3 rad/s² of smooth
+  /// motion; measured 0.36° where the synthesised wheel speeds step, docs/BENCHMARKS.md 8.7). 0 = wait for a
   /// sample at or past the last point: the same scan whatever CAN arrives later (bit-equal to wsdf-offline),
   /// at up to one odometry period more latency. Seconds, at most max_extrapolation_s.
   double odometry_slack_s = 0.012;

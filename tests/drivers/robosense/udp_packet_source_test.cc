@@ -117,6 +117,27 @@ TEST(UdpPacketSourceTest, ADatagramThatWaitedInTheSocketKeepsItsArrivalTime) {
   EXPECT_LT(stamps[0], read - std::chrono::milliseconds(150));
 }
 
+TEST(UdpPacketSourceTest, EmptyAndOversizedGarbageDatagramsAreDeliveredAsTheyCame) {
+  // The receive path hands every datagram on (the decoder refuses garbage, counted there): an empty one
+  // as an empty payload, a 60 kB one whole; neither is an error of the source.
+  asio::io_context io;
+  std::vector<std::size_t> sizes;
+  UdpPacketSource source(
+      io, LoopbackOptions(),
+      [&](SensorTime, std::uint16_t, std::span<const std::uint8_t> bytes) { sizes.push_back(bytes.size()); });
+  ASSERT_EQ(source.Start(), "");
+  udp::socket sender(io, udp::endpoint(udp::v4(), 0));
+  const udp::endpoint msop(asio::ip::make_address("127.0.0.1"), source.bound_port(0));
+  sender.send_to(asio::buffer(std::vector<std::uint8_t>{}), msop);
+  sender.send_to(asio::buffer(std::vector<std::uint8_t>(60000, 0xAB)), msop);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (sizes.size() < 2 && std::chrono::steady_clock::now() < deadline)
+    io.run_one_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(sizes, (std::vector<std::size_t>{0, 60000}));
+  EXPECT_EQ(source.stats().receive_errors, 0u);
+  EXPECT_EQ(source.stats().datagrams, 2u);
+}
+
 TEST(UdpPacketSourceTest, ReportsTimeoutWhenNoDataArrives) {
   asio::io_context io;
   std::vector<UdpSourceStatus> statuses;

@@ -7,6 +7,8 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
+#include <ctime>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -65,6 +67,25 @@ TEST_F(SocketPair, NoStampWithoutTheOption) {
 TEST(KernelReceiveStampTest, AMessageWithoutControlDataHasNoStamp) {
   msghdr message{};
   EXPECT_FALSE(ReadKernelReceiveStamp(message).has_value());
+}
+
+TEST(KernelReceiveStampTest, AShortTimestampPayloadIsIgnored) {
+  // An SCM_TIMESTAMPNS whose length covers only 4 bytes of the timespec: no stamp, nothing read past it.
+  alignas(cmsghdr) std::array<std::uint8_t, CMSG_SPACE(sizeof(timespec))> control{};
+  msghdr message{};
+  message.msg_control = control.data();
+  message.msg_controllen = control.size();
+  cmsghdr* header = CMSG_FIRSTHDR(&message);
+  ASSERT_NE(header, nullptr);
+  header->cmsg_level = SOL_SOCKET;
+  header->cmsg_type = SCM_TIMESTAMPNS;
+  header->cmsg_len = CMSG_LEN(4);
+  EXPECT_FALSE(ReadKernelReceiveStamp(message).has_value());
+  header->cmsg_len = CMSG_LEN(sizeof(timespec));
+  const timespec ts{.tv_sec = 12, .tv_nsec = 34};
+  std::memcpy(CMSG_DATA(header), &ts, sizeof ts);
+  ASSERT_TRUE(ReadKernelReceiveStamp(message).has_value());
+  EXPECT_EQ(ReadKernelReceiveStamp(message)->time_since_epoch().count(), 12'000'000'034);
 }
 
 }  // namespace
