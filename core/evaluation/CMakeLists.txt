@@ -1,7 +1,6 @@
 target_sources(wsdf_core PRIVATE
   ate_metric.cc
   relations_metric.cc
-  se2_alignment.cc
   summary_statistics.cc
   trajectory_index.cc
 )

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/evaluation/se2_alignment.h"
+#include "core/common/se2_alignment.h"
 
 namespace wsdf {
 namespace {

@@ -1,10 +1,13 @@
 #include "core/relocalisation/geometric_verifier.h"
 
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <utility>
+
+#include "core/common/se2_alignment.h"
 
 namespace wsdf {
 namespace {
@@ -39,38 +42,27 @@ std::vector<MatchPair> MatchDescriptors(const KeypointSet& source, const Keypoin
   return matches;
 }
 
-// Least-squares rigid transform (2D Kabsch) mapping source points onto target points.
-Pose2D FitRigid(const KeypointSet& source, const KeypointSet& target, const std::vector<MatchPair>& pairs) {
-  Eigen::Vector2d mean_s = Eigen::Vector2d::Zero(), mean_t = Eigen::Vector2d::Zero();
-  for (const MatchPair& p : pairs) {
-    mean_s += source.keypoints_m[p.source];
-    mean_t += target.keypoints_m[p.target];
-  }
-  mean_s /= static_cast<double>(pairs.size());
-  mean_t /= static_cast<double>(pairs.size());
-  double sxx = 0.0, sxy = 0.0;  // Σ (s · t) and Σ (s × t) of the centred points
-  for (const MatchPair& p : pairs) {
-    const Eigen::Vector2d s = source.keypoints_m[p.source] - mean_s;
-    const Eigen::Vector2d t = target.keypoints_m[p.target] - mean_t;
-    sxx += s.dot(t);
-    sxy += s.x() * t.y() - s.y() * t.x();
-  }
-  const double yaw = std::atan2(sxy, sxx);
-  const Pose2D rotation(0.0, 0.0, yaw);
-  return Pose2D(mean_t - rotation.rotation() * mean_s, yaw);
+// The matches (indices into the side-by-side matched keypoints) that T_target_source maps within the radius.
+std::vector<std::size_t> Inliers(const std::vector<Eigen::Vector2d>& source_m,
+                                 const std::vector<Eigen::Vector2d>& target_m, const Pose2D& T_target_source,
+                                 double radius2) {
+  std::vector<std::size_t> inliers;
+  for (std::size_t k = 0; k < source_m.size(); ++k)
+    if ((T_target_source * source_m[k] - target_m[k]).squaredNorm() <= radius2) inliers.push_back(k);
+  return inliers;
 }
 
-std::vector<MatchPair> Inliers(const KeypointSet& source, const KeypointSet& target,
-                               const std::vector<MatchPair>& matches, const Pose2D& T_target_source,
-                               double radius_m) {
-  std::vector<MatchPair> inliers;
-  const double radius2 = radius_m * radius_m;
-  for (const MatchPair& m : matches) {
-    const Eigen::Vector2d residual =
-        T_target_source * source.keypoints_m[m.source] - target.keypoints_m[m.target];
-    if (residual.squaredNorm() <= radius2) inliers.push_back(m);
+// The least-squares rigid transform of the matches `indices` (AlignPointSets).
+Pose2D FitRigid(const std::vector<Eigen::Vector2d>& source_m, const std::vector<Eigen::Vector2d>& target_m,
+                const std::vector<std::size_t>& indices) {
+  std::vector<Eigen::Vector2d> source, target;
+  source.reserve(indices.size());
+  target.reserve(indices.size());
+  for (const std::size_t k : indices) {
+    source.push_back(source_m[k]);
+    target.push_back(target_m[k]);
   }
-  return inliers;
+  return AlignPointSets(source, target);
 }
 
 // The same count without building the list (the RANSAC loop's inner step).
@@ -138,23 +130,24 @@ GeometricHypothesis GeometricVerifier::Estimate(const KeypointSet& source, const
     if (std::abs(d_source - d_target) > 2.0 * options_.inlier_radius_m ||
         d_source < 4.0 * options_.inlier_radius_m)
       continue;
-    const Pose2D T = FitRigid(source, target, {matches[i], matches[j]});
+    const std::array<Eigen::Vector2d, 2> sample_source{source_m[i], source_m[j]};
+    const std::array<Eigen::Vector2d, 2> sample_target{target_m[i], target_m[j]};
+    const Pose2D T = AlignPointSets(sample_source, sample_target);
     const std::size_t count = CountInliers(source_m, target_m, T, radius2);
     if (count > best_count) {
       best_count = count;
       best_T = T;
     }
   }
-  std::vector<MatchPair> best_inliers =
-      best_count >= 2 ? Inliers(source, target, matches, best_T, options_.inlier_radius_m)
-                      : std::vector<MatchPair>{};
+  std::vector<std::size_t> best_inliers =
+      best_count >= 2 ? Inliers(source_m, target_m, best_T, radius2) : std::vector<std::size_t>{};
   if (best_inliers.size() < 2) return hypothesis;
   // Refit on the inliers, then once more on the inliers of the refit.
-  Pose2D T = FitRigid(source, target, best_inliers);
-  std::vector<MatchPair> refit = Inliers(source, target, matches, T, options_.inlier_radius_m);
+  Pose2D T = FitRigid(source_m, target_m, best_inliers);
+  std::vector<std::size_t> refit = Inliers(source_m, target_m, T, radius2);
   if (refit.size() >= best_inliers.size()) {
     best_inliers = std::move(refit);
-    T = FitRigid(source, target, best_inliers);
+    T = FitRigid(source_m, target_m, best_inliers);
   }
   hypothesis.T_target_source = T;
   hypothesis.inliers = best_inliers.size();

@@ -2,7 +2,6 @@ wsdf_add_gtest(NAME evaluation_tests
   SOURCES
     ate_metric_test.cc
     relations_metric_test.cc
-    se2_alignment_test.cc
     summary_statistics_test.cc
     trajectory_index_test.cc
   LIBS wsdf_core)

@@ -1,4 +1,4 @@
-#include "core/evaluation/se2_alignment.h"
+#include "core/common/se2_alignment.h"
 
 #include <cassert>
 #include <cmath>
