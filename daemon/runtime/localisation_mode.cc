@@ -22,6 +22,7 @@ std::unique_ptr<Localiser> MakeLocaliser(const SlamState& map, const LocaliserOp
 }
 
 }  // namespace
+
 std::unique_ptr<LocalisationMode> LocalisationMode::Load(const std::filesystem::path& file,
                                                          const FrontEndOptions& configured,
                                                          const LocaliserOptions& options,
@@ -49,13 +50,13 @@ LocalisationMode::LocalisationMode(SlamState map, const LocaliserOptions& option
                                    std::shared_ptr<const Vocabulary> vocabulary)
     : map_(std::move(map)), options_(options) {
   localiser_ = MakeLocaliser(map_, options_, std::move(vocabulary), &bow_);
-  if (bow_) database_build_ms_ = bow_->database_build_ms();
 }
 
 std::string LocalisationMode::RelocalisationDescription() const {
   if (!bow_) return "relocalisation by branch and bound over the submaps (no vocabulary)";
   return "relocalisation by appearance (bag of words over " + std::to_string(map_.submaps.size()) +
-         " submaps, database built in " + std::to_string(static_cast<int>(database_build_ms_)) + " ms)";
+         " submaps, database built in " + std::to_string(static_cast<int>(bow_->database_build_ms())) +
+         " ms)";
 }
 
 LocalisedPose LocalisationMode::AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base) {
@@ -137,7 +138,7 @@ nlohmann::json LocalisationMode::StatusJson() const {
           {"set_pose_requests", set_pose_requests_},
           {"relocalise_requests", relocalise_requests_},
           {"bow_queries", bow_queries_},
-          {"bow_database_build_ms", database_build_ms_}};
+          {"bow_database_build_ms", bow_ ? bow_->database_build_ms() : 0.0}};
 }
 
 }  // namespace wsdf::runtime

@@ -69,8 +69,9 @@ class LocalisationMode {
 
   const SlamState map_;
   const LocaliserOptions options_;
-  BowRelocalisationCandidateSource* bow_ = nullptr;  // owned by localiser_; null without a vocabulary
-  double database_build_ms_ = 0.0;
+  // Owned by localiser_ (kept by Forget()); null without a vocabulary. Its database_build_ms() is fixed at
+  // construction, so any thread may read it.
+  BowRelocalisationCandidateSource* bow_ = nullptr;
   std::unique_ptr<Localiser> localiser_;  // front-end thread
   bool tracked_since_found_ = false;      // front-end thread: a `relocalised` was reported for this find
   mutable std::mutex mutex_;              // guards the members below
