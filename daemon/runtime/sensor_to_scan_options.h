@@ -16,13 +16,13 @@ struct SensorToScanOptions {
   /// wheel sample (CAN messages of the frame's last milliseconds may still be in flight), seconds.
   double max_extrapolation_s = 0.05;
   /// The odometry covers a frame (OdometryCovers) when its newest sample is at most this far before the
-  /// frame's last point; the rest is extrapolated at the newest velocity. One period of a 100 Hz wheel
-  /// message plus a margin, so that a frame is projected at once instead of waiting up to a period for the
-  /// next sample (constant-velocity error over 12 ms: ~0.1 mm at 1 m/s², ~0.01° at 3 rad/s² of smooth
-  /// motion; measured 0.36° where the synthesised wheel speeds step, docs/BENCHMARKS.md 8.7). 0 = wait for a
+  /// frame's last point; the rest is extrapolated at the newest velocity. 0 (the default) waits for a
   /// sample at or past the last point: the same scan whatever CAN arrives later (bit-equal to wsdf-offline),
-  /// at up to one odometry period more latency. Seconds, at most max_extrapolation_s.
-  double odometry_slack_s = 0.012;
+  /// at up to one odometry period of latency (~9 ms p50 with a 100 Hz wheel message). 0.012 (one period
+  /// plus a margin) projects a frame at once: 1x latency p50 11.8 -> 2.9 ms, but on the whole synthesised
+  /// CSAIL recording and two drifted variants it scored worse on two of the three (docs/BENCHMARKS.md 8.7),
+  /// so it is not the default. Seconds, at most max_extrapolation_s.
+  double odometry_slack_s = 0.0;
   /// Frames with fewer points than this in bins are not turned into scans (counted), e.g. the partial
   /// first rotation of a stream or a frame of a LiDAR that lost most packets.
   std::uint64_t min_binned_points = 100;

@@ -263,14 +263,14 @@ TEST_F(SensorToScanSynthTest, AFrameCoveredByTheOdometryGivesTheSameScanWhatever
   EXPECT_EQ(c.bins_differing, 0u);
 }
 
-TEST_F(SensorToScanSynthTest, TheDefaultSlackExtrapolatesAtMostOnePeriodAndChangesTheScanByLittle) {
-  // The default (12 ms): a frame is projected once the newest wheel sample is at most that far before its
-  // last point, without waiting for the next 100 Hz sample. What CAN comes later changes the scan by the
-  // error of a constant-velocity extrapolation over < 12 ms, here in a turn of the robot (scans 55..74)
-  // whose synthesised wheel speeds step where the CARMEN odometry does (measured: 0.8 mm, 0.36 deg at the
-  // scan's last point; 0.5 % of the bins).
-  const SensorToScanOptions options = RingSelection();
-  ASSERT_GT(options.odometry_slack_s, 0.01);
+TEST_F(SensorToScanSynthTest, ASlackOfOnePeriodExtrapolatesAtMostOnePeriodAndChangesTheScanByLittle) {
+  // A slack of 12 ms (one 100 Hz period plus a margin; the default is 0): a frame is projected once the
+  // newest wheel sample is at most that far before its last point, without waiting for the next 100 Hz
+  // sample. What CAN comes later changes the scan by the error of a constant-velocity extrapolation over < 12
+  // ms, here in a turn of the robot (scans 55..74) whose synthesised wheel speeds step where the CARMEN
+  // odometry does (measured: 0.8 mm, 0.36 deg at the scan's last point; 0.5 % of the bins).
+  SensorToScanOptions options = RingSelection();
+  options.odometry_slack_s = 0.012;
   const CoverComparison c = CompareWithLaterCan(
       options, *can_, ReadFrames(request_.pcap, robosense::RoboSenseModel::kRs16), ReadCan());
   std::printf(
