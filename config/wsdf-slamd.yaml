@@ -79,6 +79,9 @@ front_end:                       # the same section as config/wsdf.yaml (daemon/
   kind: wsdf-lm                  # scans are in the base frame, so sensor_pose must stay zero here
   use_odometry: true
 
+slam:                            # the same section as config/wsdf.yaml (daemon/slam_config): submaps, the
+  scans_per_submap: 120          # pose graph's constraint weights, loop closure's search and budget
+
 pose_server:                     # daemon/server (docs/PROTOCOL.md)
   unix_socket_path: /run/wsdf-slamd/pose.sock   # systemd RuntimeDirectory=wsdf-slamd
   unix_socket_mode: "0660"

@@ -9,6 +9,9 @@ front_end:
   alternative_min_difference_deg: 2.0
   odometry_prior_sigma_m: 0.6  # choose between the predictions' matches by cost + a prior around odometry (0: cost only)
   odometry_prior_sigma_deg: 5.73
+  rotation_hypotheses_deg: [10.0, 20.0]  # also match from the odometry guess turned by ± these ([] off) ...
+  rotation_hypotheses_min_motion_m: 0.3   # ... when odometry moved this far since the previous scan
+  rotation_hypotheses_min_motion_deg: 8.594  # ... or turned this much
   max_correction_m: 1.0        # a match further than this from the prediction is rejected
   max_correction_deg: 34.38
   sensor_pose: {x_m: 0.0, y_m: 0.0, yaw_deg: 0.0}   # the 2D scan's frame in the robot's base frame
@@ -53,3 +56,36 @@ front_end:
       max_rotation_step_deg: 11.46
       step_tolerance: 1.0e-6
       min_points_in_map: 20
+slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; docs/BENCHMARKS.md §9)
+  scans_per_submap: 120        # inserted scans per submap; two active submaps overlap by half
+  pose_graph:                  # constraint standard deviations (information = 1/σ²)
+    intra_submap_sigma_m: 0.03      # scan -> submap, from the front-end's match
+    intra_submap_sigma_deg: 0.401
+    loop_closure_sigma_m: 0.01      # scan -> finished submap, from branch and bound + refinement
+    loop_closure_sigma_deg: 0.172
+    loop_closure_loss: huber        # robust loss on loop closures: huber or cauchy ...
+    loop_closure_loss_scale: 5.0    # ... with this scale, in standard deviations
+    loop_closure_max_residual_sigmas: 100.0  # each optimisation: solve, leave out closures this far off, solve again (0: one pass)
+    odometry_sigma_m: 0.05          # consecutive nodes: σ = floor + part per metre travelled
+    odometry_sigma_per_m: 0.1
+    odometry_sigma_deg: 1.146
+    odometry_sigma_deg_per_m: 5.73
+    optimize_every_n_nodes: 30
+    max_optimizer_iterations: 20
+    max_optimizer_time_s: 5.0
+  loop_closure:
+    search_distance_m: 15.0         # candidates: finished submaps whose origin is this close to the scan
+    every_n_nodes: 3                # search for every n-th node only ...
+    max_candidates_per_node: 3      # ... against at most this many candidates, nearest first
+    min_node_separation: 120        # submaps whose last scan is fewer nodes back are not loops
+    max_refinement_correction_m: 0.3   # the refinement may move the branch-and-bound pose this far
+    branch_and_bound:               # window around the current estimate and the acceptance score
+      window_x_m: 7.0
+      window_y_m: 7.0
+      window_yaw_deg: 30.0
+      depth: 7
+      min_score: 0.55               # mean probability of the scan's cells, 0..1
+      max_range_m: 15.0             # points beyond are left out of the search (they set the angular step)
+    voxel_filter:                   # the points branch and bound scores (the refinement uses all)
+      max_length_m: 0.9
+      min_num_points: 100

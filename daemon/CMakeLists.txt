@@ -8,6 +8,7 @@ add_library(wsdf_daemon_lib STATIC)
 target_sources(wsdf_daemon_lib PRIVATE
   atomic_file_writer.cc
   front_end_config.cc
+  slam_config.cc
   map_writer.cc
   yaml_fields.cc
 )

@@ -81,6 +81,9 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.ReadDegrees("alternative_min_difference_deg", &options->alternative_min_difference_rad);
   fields.Read("odometry_prior_sigma_m", &options->odometry_prior_sigma_m);
   fields.ReadDegrees("odometry_prior_sigma_deg", &options->odometry_prior_sigma_rad);
+  fields.ReadDegrees("rotation_hypotheses_deg", &options->rotation_hypotheses_rad);
+  fields.Read("rotation_hypotheses_min_motion_m", &options->rotation_hypotheses_min_motion_m);
+  fields.ReadDegrees("rotation_hypotheses_min_motion_deg", &options->rotation_hypotheses_min_motion_rad);
   fields.Read("max_correction_m", &options->max_correction_m);
   fields.ReadDegrees("max_correction_deg", &options->max_correction_rad);
   YamlFields sensor = fields.Child("sensor_pose");

@@ -18,6 +18,20 @@ bool Convert(const YAML::Node& node, T* value) {
   }
 }
 
+// A sequence of scalars of type T; false (and `*values` untouched) if the node or any item is not one.
+template <typename T>
+bool ConvertSequence(const YAML::Node& node, std::vector<T>* values) {
+  if (!node.IsSequence()) return false;
+  std::vector<T> parsed;
+  for (const YAML::Node& item : node) {
+    T value{};
+    if (!Convert(item, &value)) return false;
+    parsed.push_back(value);
+  }
+  *values = std::move(parsed);
+  return true;
+}
+
 }  // namespace
 
 YamlFields::YamlFields(const YAML::Node& node, std::string path, std::vector<std::string>* errors)
@@ -68,15 +82,7 @@ void YamlFields::Read(const std::string& key, std::string* value) {
 
 void YamlFields::Read(const std::string& key, std::vector<int>* values) {
   const std::optional<YAML::Node> node = Take(key);
-  if (!node) return;
-  if (!node->IsSequence()) return Error(key, "expected a list of integers");
-  std::vector<int> parsed;
-  for (const YAML::Node& item : *node) {
-    int value = 0;
-    if (!Convert(item, &value)) return Error(key, "expected a list of integers");
-    parsed.push_back(value);
-  }
-  *values = std::move(parsed);
+  if (node && !ConvertSequence(*node, values)) Error(key, "expected a list of integers");
 }
 
 void YamlFields::ReadDegrees(const std::string& key, double* value_rad) {
@@ -87,6 +93,15 @@ void YamlFields::ReadDegrees(const std::string& key, double* value_rad) {
   double degrees = 0.0;
   Read(key, &degrees);
   *value_rad = degrees * std::numbers::pi / 180.0;
+}
+
+void YamlFields::ReadDegrees(const std::string& key, std::vector<double>* values_rad) {
+  const std::optional<YAML::Node> node = Take(key);
+  std::vector<double> degrees;
+  if (!node) return;
+  if (!ConvertSequence(*node, &degrees)) return Error(key, "expected a list of numbers (degrees)");
+  values_rad->clear();
+  for (const double value : degrees) values_rad->push_back(value * std::numbers::pi / 180.0);
 }
 
 YamlFields YamlFields::Child(const std::string& key) {

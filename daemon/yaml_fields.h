@@ -28,6 +28,8 @@ class YamlFields {
   void Read(const std::string& key, std::vector<int>* values);
   /// An angle given in degrees in the file, stored in radians.
   void ReadDegrees(const std::string& key, double* value_rad);
+  /// A sequence of angles in degrees, e.g. `[10, 20]`, stored in radians.
+  void ReadDegrees(const std::string& key, std::vector<double>* values_rad);
   /// The nested mapping at `key` (empty if absent).
   YamlFields Child(const std::string& key);
   /// Records an error for `key` (e.g. a value out of range) with the full path.

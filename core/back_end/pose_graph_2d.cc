@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <utility>
 
 #include <ceres/ceres.h>
 
@@ -157,6 +158,7 @@ PoseGraphSummary PoseGraph2D::Optimize() {
   for (std::array<double, 3>& pose : submaps_) problem.AddParameterBlock(pose.data(), 3, &manifold);
   for (std::array<double, 3>& pose : scans_) problem.AddParameterBlock(pose.data(), 3, &manifold);
   for (const PoseGraphConstraint& c : constraints_) {
+    if (!c.enabled) continue;
     double* from = c.kind == ConstraintKind::kOdometry
                        ? scans_[static_cast<std::size_t>(c.from_scan.value)].data()
                        : submaps_[static_cast<std::size_t>(c.submap.value)].data();
@@ -193,6 +195,32 @@ PoseGraphSummary PoseGraph2D::Optimize() {
   summary.residual_blocks = static_cast<std::size_t>(problem.NumResidualBlocks());
   summary.message = ceres_summary.message;
   return summary;
+}
+
+double PoseGraph2D::WhitenedResidualNorm(std::size_t index) const {
+  assert(index < constraints_.size());
+  const PoseGraphConstraint& c = constraints_[index];
+  const Pose3& from = c.kind == ConstraintKind::kOdometry
+                          ? scans_[static_cast<std::size_t>(c.from_scan.value)]
+                          : submaps_[static_cast<std::size_t>(c.submap.value)];
+  const Pose3& to = scans_[static_cast<std::size_t>(c.to_scan.value)];
+  Eigen::Vector3d residual;
+  RelativePoseCost(c.T_from_to, c.sqrt_information)(from.data(), to.data(), residual.data());
+  return residual.norm();
+}
+
+std::size_t PoseGraph2D::GateLoopClosures(double max_sigmas) {
+  std::size_t disabled = 0;
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    if (constraints_[i].kind != ConstraintKind::kLoopClosure) continue;
+    constraints_[i].enabled = WhitenedResidualNorm(i) <= max_sigmas;
+    if (!constraints_[i].enabled) ++disabled;
+  }
+  return disabled;
+}
+
+void PoseGraph2D::EnableAllConstraints() {
+  for (PoseGraphConstraint& c : constraints_) c.enabled = true;
 }
 
 Pose2D PoseGraph2D::ScanPose(ScanNodeId id) const {

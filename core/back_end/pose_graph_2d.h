@@ -10,6 +10,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "core/back_end/loop_closure_loss.h"
 #include "core/common/pose2d.h"
 
 namespace wsdf {
@@ -35,8 +36,6 @@ enum class ConstraintKind {
 };
 std::string_view ToString(ConstraintKind kind);
 
-enum class LoopClosureLoss { kHuber, kCauchy };
-
 struct PoseGraphOptions {
   /// Loss on loop-closure residuals (the whitened 3-vector's squared norm s): Huber or Cauchy with this scale
   /// (in units of the whitened residual, i.e. standard deviations).
@@ -61,6 +60,8 @@ struct PoseGraphConstraint {
   ScanNodeId to_scan;
   Pose2D T_from_to;
   Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Identity();
+  /// A disabled constraint stays in the graph but is left out of the optimisation (outlier rejection).
+  bool enabled = true;
 };
 
 /// The outcome of one optimisation.
@@ -98,6 +99,15 @@ class PoseGraph2D {
 
   /// Runs the optimisation from the current estimates and stores the result as the new estimates.
   PoseGraphSummary Optimize();
+  /// |√I · e| of constraint `index` (of constraints()) at the current estimates: its error in standard
+  /// deviations.
+  double WhitenedResidualNorm(std::size_t index) const;
+  /// Enables every loop closure whose whitened residual is at most `max_sigmas` at the current estimates and
+  /// disables the others (after an optimisation: the closures the rest of the graph contradicts); a later
+  /// call may enable them again. Returns how many are disabled.
+  std::size_t GateLoopClosures(double max_sigmas);
+  /// Enables every constraint.
+  void EnableAllConstraints();
 
   Pose2D ScanPose(ScanNodeId id) const;
   Pose2D SubmapPose(SubmapId id) const;

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace wsdf {
 namespace {
@@ -49,6 +50,12 @@ std::string FrontEndOptions::Validate() const {
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   if (!(odometry_prior_sigma_m >= 0.0) || !(odometry_prior_sigma_rad > 0.0))
     return "odometry_prior_sigma_m must be >= 0 and odometry_prior_sigma_rad > 0";
+  for (const double angle_rad : rotation_hypotheses_rad) {
+    if (!(angle_rad > 0.0 && angle_rad < std::numbers::pi))
+      return "rotation_hypotheses must be in (0, 180) degrees";
+  }
+  if (!(rotation_hypotheses_min_motion_m >= 0.0) || !(rotation_hypotheses_min_motion_rad >= 0.0))
+    return "rotation_hypotheses_min_motion_m/rad must be >= 0";
   return {};
 }
 
@@ -93,8 +100,16 @@ std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
                                                         const std::optional<Pose2D>& T_odom_base) const {
   std::vector<Prediction> predictions;
   if (options_.use_odometry && T_odom_base.has_value() && last_T_odom_base_.has_value()) {
-    predictions.push_back(
-        {last_T_map_base_ * (last_T_odom_base_->inverse() * *T_odom_base), PredictionSource::kOdometry});
+    const Pose2D step = last_T_odom_base_->inverse() * *T_odom_base;
+    const Pose2D odometry = last_T_map_base_ * step;
+    predictions.push_back({odometry, PredictionSource::kOdometry});
+    if (options_.try_alternative_predictions && WantsRotationHypotheses(step)) {
+      for (const double angle_rad : options_.rotation_hypotheses_rad) {
+        for (const double sign : {1.0, -1.0})
+          predictions.push_back(
+              {odometry * Pose2D(0.0, 0.0, sign * angle_rad), PredictionSource::kRotatedOdometry});
+      }
+    }
   }
   const bool alternatives = predictions.empty() || options_.try_alternative_predictions;
   if (alternatives && options_.constant_velocity) {
@@ -115,6 +130,12 @@ std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
     if (!options_.try_alternative_predictions) break;
   }
   return distinct;
+}
+
+bool FrontEnd::WantsRotationHypotheses(const Pose2D& step) const {
+  return !options_.rotation_hypotheses_rad.empty() &&
+         (step.translation().norm() >= options_.rotation_hypotheses_min_motion_m ||
+          std::abs(step.yaw()) >= options_.rotation_hypotheses_min_motion_rad);
 }
 
 bool FrontEnd::AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const {

@@ -49,6 +49,18 @@ struct FrontEndOptions {
   /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged).
   double odometry_prior_sigma_m = 0.6;
   double odometry_prior_sigma_rad = 0.1;
+  /// With odometry, also match from the odometry prediction turned by ± each of these angles about the base
+  /// frame, when the odometry increment since the previous scan is at least
+  /// `rotation_hypotheses_min_motion_m` or `rotation_hypotheses_min_motion_rad` (the heading error of wheel
+  /// odometry grows with the motion). The choice between the matches is the odometry-prior score above. On
+  /// logs with scans ~1 m apart a heading error of 10–15° leaves the odometry match in a local minimum (the
+  /// matcher's basin is a few degrees) and the no-motion guess won instead; docs/BENCHMARKS.md §9.2 (intel +
+  /// aces and their drifting variants:
+  /// --slam ATE summed over 10 logs 41.9 → 10.4 m). Empty: off. Part of the alternatives: only with
+  /// `try_alternative_predictions`.
+  std::vector<double> rotation_hypotheses_rad = {0.17453292519943295, 0.3490658503988659};  // 10°, 20°
+  double rotation_hypotheses_min_motion_m = 0.3;
+  double rotation_hypotheses_min_motion_rad = 0.15;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;
   double max_correction_rad = 0.6;
@@ -62,7 +74,7 @@ struct FrontEndOptions {
 };
 
 /// Where the initial guess for a scan came from.
-enum class PredictionSource { kFirstScan, kOdometry, kConstantVelocity, kPreviousPose };
+enum class PredictionSource { kFirstScan, kOdometry, kRotatedOdometry, kConstantVelocity, kPreviousPose };
 
 /// What the front-end did with one scan.
 struct FrontEndResult {
@@ -117,6 +129,8 @@ class FrontEnd {
   /// The primary prediction first, then the alternatives worth trying.
   std::vector<Prediction> Predictions(SensorTime stamp, const std::optional<Pose2D>& T_odom_base) const;
   std::optional<Pose2D> ConstantVelocityPrediction(SensorTime stamp) const;
+  /// Whether the odometry increment `step` is large enough for FrontEndOptions::rotation_hypotheses_rad.
+  bool WantsRotationHypotheses(const Pose2D& step) const;
   bool AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const;
   /// The index of the match with the best cost-plus-odometry-prior score (`lowest_cost` when the prior is
   /// off).

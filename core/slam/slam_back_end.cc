@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/back_end/pose_graph_2d.h"
@@ -14,13 +15,14 @@ namespace wsdf {
 std::string SlamBackEndOptions::Validate() const {
   if (std::string error = loop_closure.Validate(); !error.empty()) return error;
   if (std::string error = loop_closure_voxel_filter.Validate(); !error.empty()) return error;
-  if (!(loop_closure_huber_scale > 0.0)) return "loop_closure_huber_scale must be > 0";
+  if (!(loop_closure_loss_scale > 0.0)) return "loop_closure_loss_scale must be > 0";
   if (max_optimizer_iterations < 1 || !(max_optimizer_time_s > 0.0)) return "optimizer budget must be > 0";
   if (!(loop_closure_search_distance_m >= 0.0)) return "loop_closure_search_distance_m must be >= 0";
   if (loop_closure_every_n_nodes < 1) return "loop_closure_every_n_nodes must be >= 1";
   if (max_candidates_per_node < 0) return "max_candidates_per_node must be >= 0";
   if (min_loop_node_separation < 1) return "min_loop_node_separation must be >= 1";
   if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
+  if (!(loop_closure_max_residual_sigmas >= 0.0)) return "loop_closure_max_residual_sigmas must be >= 0";
   if (optimize_every_n_nodes < 1) return "optimize_every_n_nodes must be >= 1";
   for (const double sigma : {intra_submap_sigma_m, intra_submap_sigma_rad, loop_closure_sigma_m,
                              loop_closure_sigma_rad, odometry_sigma_m, odometry_sigma_rad}) {
@@ -35,8 +37,8 @@ namespace {
 
 PoseGraphOptions ToPoseGraphOptions(const SlamBackEndOptions& options) {
   PoseGraphOptions graph;
-  graph.loop_closure_loss = PoseGraphOptions().loop_closure_loss;  // Huber
-  graph.loop_closure_loss_scale = options.loop_closure_huber_scale;
+  graph.loop_closure_loss = options.loop_closure_loss;
+  graph.loop_closure_loss_scale = options.loop_closure_loss_scale;
   graph.max_num_iterations = options.max_optimizer_iterations;
   graph.max_solver_time_in_seconds = options.max_optimizer_time_s;
   graph.num_threads = 1;
@@ -98,6 +100,7 @@ int SlamBackEnd::EnsureSubmapNode(const std::shared_ptr<const Submap>& submap) {
   submaps_.push_back(submap);
   submap_nodes_.push_back(graph_->AddSubmapNode(T_global_local_ * submap->T_local_submap()).value);
   submap_last_node_.push_back(0);
+  submap_inserted_nodes_.emplace_back();
   ++stats_.submaps;
   return submap_nodes_.back();
 }
@@ -117,6 +120,7 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   for (const std::shared_ptr<const Submap>& submap : node.submaps) {
     const SubmapId submap_id = SubmapNode(EnsureSubmapNode(submap));
     submap_last_node_[static_cast<std::size_t>(submap->id())] = index;
+    submap_inserted_nodes_[static_cast<std::size_t>(submap->id())].push_back(index);
     graph_->AddSubmapConstraint(
         ConstraintKind::kIntraSubmap, submap_id, ScanNode(added.id),
         submap->T_local_submap().inverse() * node.T_local_base,
@@ -136,9 +140,11 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   if (node.finished) {
     EnsureSubmapNode(node.finished);
     const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(node.finished->grid());
+    const auto id = static_cast<std::size_t>(node.finished->id());
     finished_.push_back({node.finished,
                          std::make_unique<BranchAndBoundScanMatcher>(grid, options_.loop_closure),
-                         submap_last_node_[static_cast<std::size_t>(node.finished->id())]});
+                         submap_last_node_[id], std::move(submap_inserted_nodes_[id])});
+    std::vector<std::size_t>().swap(submap_inserted_nodes_[id]);
     ++stats_.finished_submaps;
   }
 }
@@ -149,9 +155,11 @@ void SlamBackEnd::SearchLoopClosures(std::size_t node_index) {
   for (std::size_t i = 0; i < finished_.size(); ++i) {
     if (finished_[i].last_node + static_cast<std::size_t>(options_.min_loop_node_separation) > node_index)
       continue;  // the node is in that submap, or close after it: not a loop
-    const Pose2D T_global_submap =
-        graph_->SubmapPose(SubmapNode(submap_nodes_[static_cast<std::size_t>(finished_[i].submap->id())]));
-    const double distance_m = (T_global_submap.translation() - T_global_base.translation()).norm();
+    double distance_m = std::numeric_limits<double>::infinity();
+    for (const std::size_t n : finished_[i].nodes) {
+      const Eigen::Vector2d offset = NodePose(n).translation() - T_global_base.translation();
+      distance_m = std::min(distance_m, offset.norm());
+    }
     if (distance_m <= options_.loop_closure_search_distance_m) candidates.emplace_back(distance_m, i);
   }
   std::sort(candidates.begin(), candidates.end());  // ties broken by index: deterministic
@@ -200,7 +208,10 @@ void SlamBackEnd::ExportState(SlamState* state) const {
   state->nodes.clear();
   for (const Node& node : nodes_)
     state->nodes.push_back({node.stamp, graph_->ScanPose(ScanNode(node.id)), node.T_local_base});
-  state->constraints = graph_->constraints();
+  state->constraints
+      .clear();  // those of the last solution (an outlier left out of it is not part of the map)
+  for (const PoseGraphConstraint& c : graph_->constraints())
+    if (c.enabled) state->constraints.push_back(c);
   state->T_global_local = T_global_local_;
 }
 
@@ -215,10 +226,22 @@ void SlamBackEnd::AddLoopClosureForTesting(std::size_t node, int submap_id, cons
 void SlamBackEnd::Optimize() {
   nodes_since_optimization_ = 0;
   if (nodes_.empty()) return;
-  const PoseGraphSummary summary = graph_->Optimize();
+  // Two passes: every closure, then without those the solution contradicts (each optimisation judges every
+  // closure afresh, so one disabled while the graph was still drifted counts again once it fits).
+  graph_->EnableAllConstraints();
+  PoseGraphSummary summary = graph_->Optimize();
   ++stats_.optimizations;
   stats_.optimizer_iterations += summary.iterations;
   stats_.optimizer_solve_time_s += summary.solve_time_s;
+  stats_.loop_closures_disabled = 0;
+  if (options_.loop_closure_max_residual_sigmas > 0.0) {
+    stats_.loop_closures_disabled = graph_->GateLoopClosures(options_.loop_closure_max_residual_sigmas);
+    if (stats_.loop_closures_disabled > 0) {
+      summary = graph_->Optimize();
+      stats_.optimizer_iterations += summary.iterations;
+      stats_.optimizer_solve_time_s += summary.solve_time_s;
+    }
+  }
   T_global_local_ = GlobalFromLocal(graph_->ScanPose(ScanNode(nodes_.back().id)), nodes_.back().T_local_base);
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "core/back_end/loop_closure_loss.h"
 #include "core/common/pose2d.h"
 #include "core/common/sensor_time.h"
 #include "core/matching/adaptive_voxel_filter.h"
@@ -30,9 +31,10 @@ inline BranchAndBoundOptions DefaultLoopClosureMatching() {
 }
 
 struct SlamBackEndOptions {
-  /// Pose graph: Huber loss on loop closures with this scale (standard deviations), and the budget of each
+  /// Pose graph: the robust loss on loop closures and its scale (standard deviations), and the budget of each
   /// optimisation (whichever comes first; offline runs stay deterministic while the iteration limit binds).
-  double loop_closure_huber_scale = 1.0;
+  LoopClosureLoss loop_closure_loss = LoopClosureLoss::kHuber;
+  double loop_closure_loss_scale = 5.0;
   int max_optimizer_iterations = 20;
   double max_optimizer_time_s = 5.0;
   /// Branch-and-bound window and minimum score for loop closure.
@@ -40,7 +42,9 @@ struct SlamBackEndOptions {
   /// The scan points branch-and-bound scores (the refinement uses the whole scan): Cartographer's
   /// loop-closure voxel filter (0.9 m, at least 100 points).
   AdaptiveVoxelFilterOptions loop_closure_voxel_filter;
-  /// Candidates: finished submaps whose origin is within this distance of the scan's global estimate.
+  /// Candidates: finished submaps with a node (a scan inserted into them) within this distance of the scan's
+  /// global estimate. Not the submap's origin: with scans ~1 m apart a submap spans ~100 m of corridor, and a
+  /// scan in its middle is far from its origin (docs/BENCHMARKS.md §9.3).
   double loop_closure_search_distance_m = 15.0;
   /// Budget per node: search loop closures for every n-th node only, against at most this many candidates
   /// (the nearest first). What is skipped is counted (SlamBackEndStats::candidates_skipped).
@@ -49,6 +53,12 @@ struct SlamBackEndOptions {
   /// Submaps whose last scan is fewer than this many nodes before the scan are not loop-closure candidates:
   /// they are already tied to it through the front-end's overlapping submaps, and would eat the budget.
   int min_loop_node_separation = 120;
+  /// Each optimisation solves with every loop closure, then leaves out those still more than this many
+  /// standard deviations off (the rest of the graph contradicts them: false closures) and solves again; the
+  /// next optimisation judges them afresh. 0: one pass with every closure. The strong closures above pull
+  /// hard (a false 2 m / 30° closure bent the synthetic loop by 0.23 m under Huber 5σ alone); this keeps one
+  /// false closure from bending the map.
+  double loop_closure_max_residual_sigmas = 100.0;
   /// A refined loop closure that moves farther than this from the branch-and-bound pose is rejected.
   double max_refinement_correction_m = 0.3;
   /// Optimise after every n new nodes (and at Finish()).
@@ -56,12 +66,15 @@ struct SlamBackEndOptions {
   /// Drop each node's scan points once its loop-closure search is done (they are not read again), so that
   /// a long-running back-end (the daemon) does not keep every scan; finished submaps hold the map.
   bool release_node_points = false;
-  /// Standard deviations of the constraints. Scan-to-submap from the front-end's own match:
-  double intra_submap_sigma_m = 0.02;
-  double intra_submap_sigma_rad = 0.004;
-  /// Loop closures (on top of the robust loss of the pose graph options):
-  double loop_closure_sigma_m = 0.05;
-  double loop_closure_sigma_rad = 0.01;
+  /// Standard deviations of the constraints. Scan-to-submap from the front-end's own match, and loop
+  /// closures (under the Huber loss above). A verified loop closure is trusted more than one front-end
+  /// match, as in Cartographer's defaults (loop closure weights 1.1e4 / 1e5 against 5e2 / 1.6e3 for the
+  /// matches): with the closures weaker (0.05 m / 0.01 rad, Huber 1σ, against 0.02 m / 0.004 rad) the
+  /// chains of intra-submap constraints held a drifted loop open (docs/BENCHMARKS.md §9.2).
+  double intra_submap_sigma_m = 0.03;
+  double intra_submap_sigma_rad = 0.007;
+  double loop_closure_sigma_m = 0.01;
+  double loop_closure_sigma_rad = 0.003;
   /// Odometry between consecutive nodes: a floor plus a part per metre travelled, so that a log whose
   /// odometry drifts is not trusted blindly (heading biases of ~2°/m are tolerated).
   double odometry_sigma_m = 0.05;
@@ -94,6 +107,7 @@ struct SlamBackEndStats {
   std::size_t loop_closures_rejected = 0;
   std::size_t candidates_skipped = 0;  ///< Candidates beyond max_candidates_per_node.
   std::size_t searches_skipped = 0;    ///< Nodes due a search while searching was off (a back-end behind).
+  std::size_t loop_closures_disabled = 0;  ///< Accepted ones left out of the last optimisation (outliers).
   std::size_t optimizations = 0;
   int optimizer_iterations = 0;
   double optimizer_solve_time_s = 0.0;  ///< Sum of Ceres' own solve times.
@@ -158,7 +172,8 @@ class SlamBackEnd {
   struct FinishedSubmap {
     std::shared_ptr<const Submap> submap;
     std::unique_ptr<BranchAndBoundScanMatcher> matcher;
-    std::size_t last_node;  // the last node inserted into it: closures to it are not loops
+    std::size_t last_node;           // the last node inserted into it: closures to it are not loops
+    std::vector<std::size_t> nodes;  // the nodes inserted into it (indices into nodes_), for the distance
   };
 
   void AddToGraph(SlamNode node);
@@ -171,9 +186,10 @@ class SlamBackEnd {
   std::unique_ptr<PoseGraph2D> graph_;
   std::vector<SlamNode> queue_;
   std::vector<Node> nodes_;
-  std::vector<std::shared_ptr<const Submap>> submaps_;  // by id
-  std::vector<int> submap_nodes_;                       // SubmapId::value by submap id
-  std::vector<std::size_t> submap_last_node_;           // by submap id
+  std::vector<std::shared_ptr<const Submap>> submaps_;           // by id
+  std::vector<int> submap_nodes_;                                // SubmapId::value by submap id
+  std::vector<std::size_t> submap_last_node_;                    // by submap id
+  std::vector<std::vector<std::size_t>> submap_inserted_nodes_;  // by submap id, until it is finished
   std::vector<FinishedSubmap> finished_;
   Pose2D T_global_local_;
   std::size_t nodes_since_optimization_ = 0;

@@ -5,6 +5,7 @@
 
 #include "core/common/clock_mapper.h"
 #include "core/front_end/front_end.h"
+#include "core/slam/slam_system.h"
 #include "daemon/config/can_config.h"
 #include "daemon/live_view/live_view_options.h"
 #include "daemon/runtime/sensor_to_scan_options.h"
@@ -99,6 +100,8 @@ struct DaemonConfig {
   runtime::SensorToScanOptions projection;
   CanInputConfig can;
   FrontEndOptions front_end;
+  /// The `slam` section: submaps and the back-end (its `front_end` member is unused: the section above).
+  SlamSystemOptions slam;
   daemon::PoseServerOptions pose_server;
   daemon::LiveViewOptions live_view;
   RuntimeConfig runtime;

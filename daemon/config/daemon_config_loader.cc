@@ -12,6 +12,7 @@
 #include "daemon/front_end_config.h"
 #include "daemon/live_view/live_view_options_loader.h"
 #include "daemon/server/pose_server_options_loader.h"
+#include "daemon/slam_config.h"
 #include "daemon/yaml_fields.h"
 
 namespace wsdf {
@@ -250,11 +251,13 @@ std::optional<DaemonConfig> ParseDaemonConfig(std::string_view yaml_text,
     errors->push_back("can.stamp_clock: lidar needs lidar.time_source: packet (the LiDAR's clock)");
   ReadRuntime(top.Child("runtime"), &config.runtime);
   YamlFields front_end = top.Child("front_end");  // Marks the key as known; read by its own reader below.
+  YamlFields slam = top.Child("slam");
   YamlFields pose_server = top.Child("pose_server");
   YamlFields live_view = top.Child("live_view");
   top.Finish();
   if (root.IsMap()) {
     for (std::string& e : ReadFrontEndOptions(root["front_end"], &config.front_end)) errors->push_back(e);
+    for (std::string& e : ReadSlamOptions(root["slam"], &config.slam)) errors->push_back(e);
     for (std::string& e :
          daemon::LoadPoseServerOptions(root["pose_server"], "pose_server", &config.pose_server))
       errors->push_back(e);
@@ -306,6 +309,15 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", clock_fit: {window_s: " << c.can.clock_fit.window_s << "}}\n";
   out << "front_end: {kind: " << ToString(c.front_end.kind) << ", use_odometry: " << c.front_end.use_odometry
       << ", resolution_m: " << c.front_end.wsdf_lm.map.resolution_m << "}\n";
+  const SlamBackEndOptions& b = c.slam.back_end;
+  out << "slam: {scans_per_submap: " << c.slam.default_scans_per_submap
+      << ", pose_graph: {intra_submap_sigma_m: " << b.intra_submap_sigma_m
+      << ", loop_closure_sigma_m: " << b.loop_closure_sigma_m
+      << ", loop_closure_loss_scale: " << b.loop_closure_loss_scale
+      << ", odometry_sigma_m: " << b.odometry_sigma_m << ", odometry_sigma_per_m: " << b.odometry_sigma_per_m
+      << "}, loop_closure: {search_distance_m: " << b.loop_closure_search_distance_m
+      << ", every_n_nodes: " << b.loop_closure_every_n_nodes << ", min_score: " << b.loop_closure.min_score
+      << "}}\n";
   out << "pose_server: {unix_socket_path: " << c.pose_server.unix_socket_path
       << ", tcp_enabled: " << c.pose_server.tcp_enabled << ", tcp: " << c.pose_server.tcp_bind_address << ":"
       << c.pose_server.tcp_port << ", max_clients: " << c.pose_server.max_clients << "}\n";

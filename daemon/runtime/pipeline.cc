@@ -62,7 +62,7 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
                                              config.runtime.log_window_s}),
       sensor_queue_(static_cast<std::size_t>(config.runtime.sensor_queue_capacity), DropPolicy::kDropOldest),
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
-                                     SlamBackEndOptions{}, config.front_end.wsdf_lm.map.resolution_m,
+                                     config.slam.back_end, config.front_end.wsdf_lm.map.resolution_m,
                                      config.state.directory, config.runtime.back_end_nice,
                                      config.state.save_state}),
       odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
@@ -148,7 +148,7 @@ std::string Pipeline::Start() {
   sensor_to_scan_ =
       std::make_unique<SensorToScan>(config_.projection, can_enabled ? &config_.can.can : nullptr);
   // The SLAM system's front-end: matching against two overlapping active submaps (as wsdf-offline --slam).
-  SlamSystemOptions slam_options;
+  SlamSystemOptions slam_options = config_.slam;
   slam_options.front_end = config_.front_end;
   front_end_ = std::make_unique<FrontEnd>(SlamSystem::WithSubmaps(slam_options));
   if (config_.runtime.lock_memory) {

@@ -17,7 +17,8 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   FrontEndOptions options;
   options.kind = FrontEndKind::kHectorGn;  // the file must set it back
   options.wsdf_lm.map.resolution_m = 0.5;
-  const auto errors = LoadFrontEndOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &options);
+  options.rotation_hypotheses_rad = {1.0};
+  const auto errors = LoadFrontEndOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {"slam"}, &options);
   ASSERT_THAT(errors, IsEmpty());
   const FrontEndOptions defaults;
   EXPECT_EQ(options.kind, defaults.kind);
@@ -33,6 +34,26 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_DOUBLE_EQ(options.odometry_prior_sigma_m, defaults.odometry_prior_sigma_m);
   EXPECT_NEAR(options.odometry_prior_sigma_rad, defaults.odometry_prior_sigma_rad, 1e-4);
   EXPECT_EQ(options.try_alternative_predictions, defaults.try_alternative_predictions);
+  ASSERT_EQ(options.rotation_hypotheses_rad.size(), defaults.rotation_hypotheses_rad.size());
+  for (std::size_t i = 0; i < defaults.rotation_hypotheses_rad.size(); ++i)
+    EXPECT_NEAR(options.rotation_hypotheses_rad[i], defaults.rotation_hypotheses_rad[i], 1e-9);
+  EXPECT_DOUBLE_EQ(options.rotation_hypotheses_min_motion_m, defaults.rotation_hypotheses_min_motion_m);
+  EXPECT_NEAR(options.rotation_hypotheses_min_motion_rad, defaults.rotation_hypotheses_min_motion_rad, 1e-5);
+}
+
+TEST(FrontEndConfig, ReadsRotationHypothesesInDegreesAndAnEmptyListTurnsThemOff) {
+  FrontEndOptions options;
+  ASSERT_THAT(ReadFrontEndOptions(YAML::Load("rotation_hypotheses_deg: [5, 15.5, 30]"), &options), IsEmpty());
+  ASSERT_EQ(options.rotation_hypotheses_rad.size(), 3u);
+  EXPECT_NEAR(options.rotation_hypotheses_rad[1], 15.5 * 3.14159265358979 / 180.0, 1e-9);
+  ASSERT_THAT(ReadFrontEndOptions(YAML::Load("rotation_hypotheses_deg: []"), &options), IsEmpty());
+  EXPECT_THAT(options.rotation_hypotheses_rad, IsEmpty());
+  FrontEndOptions fresh;
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("rotation_hypotheses_deg: 10"), &fresh),
+              ElementsAre("front_end.rotation_hypotheses_deg: expected a list of numbers (degrees)"));
+  FrontEndOptions other;
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("rotation_hypotheses_deg: [200]"), &other),
+              ElementsAre("front_end: rotation_hypotheses must be in (0, 180) degrees"));
 }
 
 TEST(FrontEndConfig, ReadsOverridesAndAngleUnits) {

@@ -16,8 +16,8 @@
 
 #include "daemon/files/output_set.h"
 #include "daemon/files/tum_trajectory_file.h"
-#include "daemon/front_end_config.h"
 #include "daemon/map_writer.h"
+#include "daemon/slam_config.h"
 #include "daemon/state/slam_state_codec.h"
 #include "daemon/version/build_info.h"
 #include "tools/offline/localise_command.h"
@@ -84,9 +84,12 @@ void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::Offline
   const wsdf::SlamBackEndStats& b = s.back_end;
   std::printf("slam              %zu nodes, %zu submaps, %zu optimisations (%d iterations)\n", b.nodes,
               b.submaps, b.optimizations, b.optimizer_iterations);
-  std::printf("loop closures     tried %zu, accepted %zu, rejected %zu (candidates over budget %zu)\n",
-              b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected,
-              b.candidates_skipped);
+  std::printf(
+      "loop closures     tried %zu, accepted %zu, rejected %zu, left out of the last optimisation %zu "
+      "(candidates over "
+      "budget %zu)\n",
+      b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected, b.loop_closures_disabled,
+      b.candidates_skipped);
   std::printf(
       "back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s); total real-time factor "
       "%.1fx\n",
@@ -128,7 +131,9 @@ int main(int argc, char** argv) {
       ->needs(slam_flag);
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
-  app.add_option("--config", config_path, "YAML configuration (front_end section)")->check(CLI::ExistingFile);
+  app.add_option("--config", config_path,
+                 "YAML configuration (front_end and slam sections, config/wsdf.yaml)")
+      ->check(CLI::ExistingFile);
   app.add_option("--trajectory", trajectory_path, "output trajectory, TUM format")->required();
   app.add_option("--map", map_prefix,
                  "output map prefix: PREFIX.pgm, PREFIX.yaml, PREFIX.png (required, except with --localise)");
@@ -148,7 +153,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  wsdf::FrontEndOptions options;
+  wsdf::SlamSystemOptions slam_options;  // its front_end: the options of both modes
   std::optional<wsdf::DaemonConfig> pcap_config;
   if (pcap.enabled()) {
     std::string error;
@@ -157,10 +162,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
       return 2;
     }
-    options = pcap_config->front_end;  // The daemon's front-end, unless --config says otherwise.
+    // The daemon's front-end and SLAM back-end, unless --config says otherwise.
+    slam_options = pcap_config->slam;
+    slam_options.front_end = pcap_config->front_end;
   }
+  wsdf::FrontEndOptions& options = slam_options.front_end;
   if (!config_path.empty()) {
-    const auto errors = wsdf::LoadFrontEndOptionsFile(config_path, {}, &options);
+    const auto errors = wsdf::LoadSlamOptionsFile(config_path, {}, &slam_options);
     for (const std::string& error : errors) std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     if (!errors.empty()) return 2;
   }
@@ -214,8 +222,6 @@ int main(int argc, char** argv) {
                       result.T_map_base.y(), result.T_map_base.yaw() * 180.0 / std::numbers::pi);
         }
       };
-  wsdf::SlamSystemOptions slam_options;
-  slam_options.front_end = options;
   wsdf::OfflineRunner runner(options, max_scans);
   wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans);
   wsdf::SlamState state;

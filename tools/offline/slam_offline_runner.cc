@@ -115,6 +115,7 @@ nlohmann::json SlamOfflineRunner::SummaryJson() const {
            {{"tried", s.loop_closures_tried},
             {"accepted", s.loop_closures_accepted},
             {"rejected", s.loop_closures_rejected},
+            {"disabled", s.loop_closures_disabled},
             {"candidates_skipped", s.candidates_skipped}}},
           {"optimizations", s.optimizations},
           {"optimizer_iterations", s.optimizer_iterations},

@@ -157,6 +157,42 @@ TEST(PoseGraph2D, CauchyLossAlsoRejectsTheFalseClosure) {
   EXPECT_LT(scenario.MaxError(graph), 0.15);
 }
 
+// The gate of SlamBackEnd's two-pass optimisation: after a solve with the false closure, it is the one loop
+// closure far off (its residual is in standard deviations of the closure's 2 cm / 0.6°), the true ones fit.
+// Disabled, it is left out of the next solve, which then lands where the clean graph does.
+TEST(PoseGraph2D, GateDisablesTheContradictedClosureAndTheNextSolveIgnoresIt) {
+  LoopScenario clean_scenario(4), false_scenario(4);
+  PoseGraph2D clean = clean_scenario.Build(PoseGraphOptions{}, false);
+  PoseGraph2D graph = false_scenario.Build(PoseGraphOptions{}, true);
+  ASSERT_TRUE(clean.Optimize().usable);
+  ASSERT_TRUE(graph.Optimize().usable);
+  const std::size_t false_index = graph.constraints().size() - 1;  // Build() adds it last
+  ASSERT_EQ(graph.constraints()[false_index].kind, ConstraintKind::kLoopClosure);
+  EXPECT_GT(graph.WhitenedResidualNorm(false_index), 100.0);
+  EXPECT_EQ(graph.GateLoopClosures(20.0), 1u);
+  EXPECT_FALSE(graph.constraints()[false_index].enabled);
+  for (std::size_t i = 0; i < false_index; ++i) EXPECT_TRUE(graph.constraints()[i].enabled) << i;
+  const PoseGraphSummary summary = graph.Optimize();
+  ASSERT_TRUE(summary.usable);
+  EXPECT_EQ(summary.residual_blocks, graph.constraints().size() - 1);
+  EXPECT_LT(std::abs(false_scenario.MaxError(graph) - clean_scenario.MaxError(clean)), 0.005);
+  // Judged afresh: a gate wide enough enables it again; EnableAllConstraints() too.
+  EXPECT_EQ(graph.GateLoopClosures(1e6), 0u);
+  EXPECT_TRUE(graph.constraints()[false_index].enabled);
+  graph.GateLoopClosures(20.0);
+  graph.EnableAllConstraints();
+  EXPECT_TRUE(graph.constraints()[false_index].enabled);
+}
+
+TEST(PoseGraph2D, WhitenedResidualIsTheErrorInStandardDeviations) {
+  PoseGraph2D graph(PoseGraphOptions{});
+  const ScanNodeId a = graph.AddScanNode(Pose2D());
+  const ScanNodeId b = graph.AddScanNode(Pose2D(1.0, 0.0, 0.0));
+  // Measured 1.3 m ahead with σ 0.1 m: 0.3 m off = 3σ.
+  graph.AddOdometryConstraint(a, b, Pose2D(1.3, 0.0, 0.0), SqrtInformationFromSigmas(0.1, 0.1, 0.1));
+  EXPECT_NEAR(graph.WhitenedResidualNorm(0), 3.0, 1e-9);
+}
+
 TEST(PoseGraph2D, FirstSubmapHoldsTheGauge) {
   LoopScenario scenario(4);
   PoseGraph2D graph = scenario.Build(PoseGraphOptions{}, false);

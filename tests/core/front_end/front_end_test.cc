@@ -1,6 +1,7 @@
 #include "core/front_end/front_end.h"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -130,6 +131,69 @@ TEST(FrontEnd, ImplausibleMatchIsNotInsertedIntoTheMap) {
   EXPECT_NEAR(result->T_map_base.x(), 0.1, 1e-9);
   EXPECT_EQ(front_end.stats().inserted, 1u);
   EXPECT_EQ(front_end.stats().matches_rejected, 1u);
+}
+
+// One step of 1.5 m whose odometry turned 12° more than the robot did, matched on the finest level only (a
+// narrow basin, as in the cluttered, partly seen scenes of the corrected logs, where the pyramid's coarse
+// levels do not widen it enough): the odometry guess converges beside the truth; the guess turned back by
+// 10° converges onto it. Returns the front-end's result for the second scan.
+FrontEndResult StepWithHeadingError(FrontEndOptions options, double heading_error_rad) {
+  const auto world = testing::SyntheticWorld::Room();
+  options.wsdf_lm.levels = 1;
+  FrontEnd front_end(options);
+  LaserScan scan = world.Scan(Pose2D());
+  scan.stamp = SensorTimeFromSeconds(1.0);
+  EXPECT_TRUE(front_end.AddScan(scan, Pose2D())->inserted);
+  const Pose2D truth(1.5, 0.3, 0.1);
+  scan = world.Scan(truth);
+  scan.stamp = SensorTimeFromSeconds(2.0);
+  const Pose2D odometry(truth.x(), truth.y(), truth.yaw() + heading_error_rad);
+  const FrontEndResult result = *front_end.AddScan(scan, odometry);
+  EXPECT_TRUE(result.matched);
+  return result;
+}
+
+double HeadingErrorDeg(const FrontEndResult& result) {
+  return std::abs((Pose2D(1.5, 0.3, 0.1).inverse() * result.T_map_base).yaw()) * 180.0 / std::numbers::pi;
+}
+
+constexpr double kTwelveDegrees = 12.0 * std::numbers::pi / 180.0;
+
+TEST(FrontEnd, RotationHypothesesRecoverAHeadingErrorOfTheOdometry) {
+  const FrontEndResult with = StepWithHeadingError(FrontEndOptions(), kTwelveDegrees);
+  EXPECT_EQ(with.prediction, PredictionSource::kRotatedOdometry);
+  EXPECT_LT(HeadingErrorDeg(with), 0.2);  // measured 0.06°
+  // The control: without the hypotheses the same step ends off (measured 0.96°).
+  FrontEndOptions off;
+  off.rotation_hypotheses_rad.clear();
+  const FrontEndResult without = StepWithHeadingError(off, kTwelveDegrees);
+  EXPECT_EQ(without.prediction, PredictionSource::kOdometry);
+  EXPECT_GT(HeadingErrorDeg(without), 0.5);
+}
+
+TEST(FrontEnd, RotationHypothesesWaitForEnoughMotion) {
+  // Thresholds above the step's 1.5 m and 17°: the hypotheses are not tried, as if they were off.
+  FrontEndOptions options;
+  options.rotation_hypotheses_min_motion_m = 2.0;
+  options.rotation_hypotheses_min_motion_rad = 0.5;
+  const FrontEndResult result = StepWithHeadingError(options, kTwelveDegrees);
+  FrontEndOptions off;
+  off.rotation_hypotheses_rad.clear();
+  const FrontEndResult without = StepWithHeadingError(off, kTwelveDegrees);
+  EXPECT_EQ(result.prediction, without.prediction);
+  EXPECT_EQ(result.T_map_base.x(), without.T_map_base.x());
+  EXPECT_EQ(result.T_map_base.yaw(), without.T_map_base.yaw());
+}
+
+TEST(FrontEndOptions, RejectsRotationHypothesesOutOfRange) {
+  FrontEndOptions options;
+  options.rotation_hypotheses_rad = {0.0};
+  EXPECT_NE(options.Validate(), "");
+  options.rotation_hypotheses_rad = {std::numbers::pi};
+  EXPECT_NE(options.Validate(), "");
+  options.rotation_hypotheses_rad = {0.5};
+  options.rotation_hypotheses_min_motion_m = -1.0;
+  EXPECT_NE(options.Validate(), "");
 }
 
 TEST(FrontEndOptions, RejectsANegativeOdometryPrior) {

@@ -20,9 +20,11 @@ struct LoopRun {
 // Two laps of a circle (radius 2.5 m) round the pillar of the synthetic room, with noisy ranges and odometry
 // that under-reports rotation by 10 %. `before_finish` may tamper with the back-end before the last
 // optimisation.
-LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>& before_finish = {}) {
+LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>& before_finish = {},
+                     double search_distance_m = SlamBackEndOptions().loop_closure_search_distance_m) {
   const auto world = testing::SyntheticWorld::Room();
   SlamSystemOptions options;
+  options.back_end.loop_closure_search_distance_m = search_distance_m;
   options.front_end.kind = kind;
   options.default_scans_per_submap = 20;
   options.back_end.optimize_every_n_nodes = 10;
@@ -105,6 +107,18 @@ TEST_P(SlamLoop, FalseLoopClosureRepeatedOftenBendsTheMap) {
       back_end.AddLoopClosureForTesting(back_end.num_nodes() - 1, 0, Pose2D(2.0, 0.0, 0.5));
   });
   EXPECT_GT(MaxDistance(honest.node_poses, fooled.node_poses), 0.2);
+}
+
+// Loop-closure candidates are the finished submaps that have a node near the scan, not those whose origin
+// is near it: each submap spans ~2 m of the circle, and with a 0.3 m search distance the second lap comes
+// within reach of a submap's origin only briefly but of its nodes along all of its span. Measured with 11
+// finished submaps: 40 (wsdf-lm) / 44 (hector-gn) searches; 4 / 7 when the distance was to the origin.
+//
+TEST_P(SlamLoop, CandidatesAreSubmapsWithANodeNearTheScan) {
+  const LoopRun run = DriveTwoLaps(GetParam(), {}, 0.3);
+  EXPECT_GT(run.stats.finished_submaps, 3u);
+  EXPECT_GE(run.stats.loop_closures_tried, 2 * run.stats.finished_submaps);
+  EXPECT_GT(run.stats.loop_closures_accepted, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothFrontEnds, SlamLoop,

@@ -1,0 +1,96 @@
+#include "daemon/slam_config.h"
+
+#include <cstddef>
+
+#include "daemon/front_end_config.h"
+#include "daemon/yaml_fields.h"
+
+namespace wsdf {
+namespace {
+
+void ReadBranchAndBound(YamlFields fields, BranchAndBoundOptions* options) {
+  fields.Read("window_x_m", &options->window_x_m);
+  fields.Read("window_y_m", &options->window_y_m);
+  fields.ReadDegrees("window_yaw_deg", &options->window_yaw_rad);
+  fields.Read("depth", &options->branch_and_bound_depth);
+  fields.Read("min_score", &options->min_score);
+  fields.Read("max_range_m", &options->max_range_m);
+  fields.Finish();
+}
+
+void ReadVoxelFilter(YamlFields fields, AdaptiveVoxelFilterOptions* options) {
+  fields.Read("max_length_m", &options->max_length_m);
+  int min_points = static_cast<int>(options->min_num_points);
+  fields.Read("min_num_points", &min_points);
+  if (min_points < 0) fields.Error("min_num_points", "must be >= 0");
+  options->min_num_points = static_cast<std::size_t>(min_points < 0 ? 0 : min_points);
+  fields.Finish();
+}
+
+}  // namespace
+
+std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptions* options) {
+  std::vector<std::string> errors;
+  YamlFields fields(slam, "slam", &errors);
+  fields.Read("scans_per_submap", &options->default_scans_per_submap);
+  if (options->default_scans_per_submap < 2) fields.Error("scans_per_submap", "must be >= 2");
+  SlamBackEndOptions& b = options->back_end;
+  YamlFields graph = fields.Child("pose_graph");
+  graph.Read("intra_submap_sigma_m", &b.intra_submap_sigma_m);
+  graph.ReadDegrees("intra_submap_sigma_deg", &b.intra_submap_sigma_rad);
+  graph.Read("loop_closure_sigma_m", &b.loop_closure_sigma_m);
+  graph.ReadDegrees("loop_closure_sigma_deg", &b.loop_closure_sigma_rad);
+  std::string loss = b.loop_closure_loss == LoopClosureLoss::kHuber ? "huber" : "cauchy";
+  graph.Read("loop_closure_loss", &loss);
+  if (loss == "huber") {
+    b.loop_closure_loss = LoopClosureLoss::kHuber;
+  } else if (loss == "cauchy") {
+    b.loop_closure_loss = LoopClosureLoss::kCauchy;
+  } else {
+    graph.Error("loop_closure_loss", "expected huber or cauchy");
+  }
+  graph.Read("loop_closure_loss_scale", &b.loop_closure_loss_scale);
+  graph.Read("loop_closure_max_residual_sigmas", &b.loop_closure_max_residual_sigmas);
+  graph.Read("odometry_sigma_m", &b.odometry_sigma_m);
+  graph.Read("odometry_sigma_per_m", &b.odometry_sigma_per_m);
+  graph.ReadDegrees("odometry_sigma_deg", &b.odometry_sigma_rad);
+  graph.ReadDegrees("odometry_sigma_deg_per_m", &b.odometry_sigma_rad_per_m);
+  graph.Read("optimize_every_n_nodes", &b.optimize_every_n_nodes);
+  graph.Read("max_optimizer_iterations", &b.max_optimizer_iterations);
+  graph.Read("max_optimizer_time_s", &b.max_optimizer_time_s);
+  graph.Finish();
+  YamlFields loop = fields.Child("loop_closure");
+  loop.Read("search_distance_m", &b.loop_closure_search_distance_m);
+  loop.Read("every_n_nodes", &b.loop_closure_every_n_nodes);
+  loop.Read("max_candidates_per_node", &b.max_candidates_per_node);
+  loop.Read("min_node_separation", &b.min_loop_node_separation);
+  loop.Read("max_refinement_correction_m", &b.max_refinement_correction_m);
+  ReadBranchAndBound(loop.Child("branch_and_bound"), &b.loop_closure);
+  ReadVoxelFilter(loop.Child("voxel_filter"), &b.loop_closure_voxel_filter);
+  loop.Finish();
+  fields.Finish();
+  if (errors.empty()) {
+    if (std::string error = b.Validate(); !error.empty()) errors.push_back("slam: " + error);
+  }
+  return errors;
+}
+
+std::vector<std::string> LoadSlamOptionsFile(const std::string& path,
+                                             const std::vector<std::string>& known_sections,
+                                             SlamSystemOptions* options) {
+  std::vector<std::string> sections = known_sections;
+  sections.push_back("slam");
+  std::vector<std::string> errors = LoadFrontEndOptionsFile(path, sections, &options->front_end);
+  if (!errors.empty()) return errors;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    return {path + ": " + e.what()};
+  }
+  errors = ReadSlamOptions(root.IsMap() ? root["slam"] : YAML::Node(), options);
+  for (std::string& error : errors) error = path + ": " + error;
+  return errors;
+}
+
+}  // namespace wsdf
