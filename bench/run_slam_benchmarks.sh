@@ -47,9 +47,12 @@ for dataset in intel aces freiburg-079; do
     run "$dataset-slam-$frontend" "$log" --frontend "$frontend" --slam && ate "$dataset" "$dataset-slam-$frontend"
   done
   run "$dataset-slam-wsdf-lm-noodom" "$log" --slam --no-odometry && ate "$dataset" "$dataset-slam-wsdf-lm-noodom"
-  # Drifting variants: odometry scale +3 % and heading bias 2°/m; the same with noise and 10 % dropped scans.
+  # Drifting variants: odometry scale +3 % and heading bias 2°/m; −3 %, −2°/m with noise and 10 % dropped scans;
+  # −5 %, +3°/m, more noise, 5 % dropped; +2 %, −1°/m, 20 % dropped (docs/BENCHMARKS.md §9.2).
   for variant in "scale3-bias2:--scale-error 0.03 --heading-bias 2" \
-                 "scale-3-bias-2-noisy-drop10:--scale-error -0.03 --heading-bias -2 --noise-m 0.02 --noise-deg 0.5 --drop 0.1"; do
+                 "scale-3-bias-2-noisy-drop10:--scale-error -0.03 --heading-bias -2 --noise-m 0.02 --noise-deg 0.5 --drop 0.1" \
+                 "scale-5-bias3-noisy-drop5:--scale-error -0.05 --heading-bias 3 --noise-m 0.03 --noise-deg 0.8 --drop 0.05 --seed 7" \
+                 "scale2-bias-1-noisy-drop20:--scale-error 0.02 --heading-bias -1 --noise-m 0.01 --noise-deg 0.3 --drop 0.2 --seed 11"; do
     tag=${variant%%:*}
     # shellcheck disable=SC2086
     "$drift" "$log" --out "$out/$dataset-$tag.log" ${variant#*:} >/dev/null

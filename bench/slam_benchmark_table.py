@@ -60,7 +60,7 @@ for dataset in ("intel", "aces", "freiburg-079"):
     for fe in ("wsdf-lm", "hector-gn"):
         print(ate_row(dataset, "--slam, %s" % fe, "%s-slam-%s" % (dataset, fe)))
     print(ate_row(dataset, "--slam, wsdf-lm, no odometry", dataset + "-slam-wsdf-lm-noodom"))
-    for tag in ("scale3-bias2", "scale-3-bias-2-noisy-drop10"):
+    for tag in ("scale3-bias2", "scale-3-bias-2-noisy-drop10", "scale-5-bias3-noisy-drop5", "scale2-bias-1-noisy-drop20"):
         print(ate_row(dataset, "%s: raw odometry" % tag, "%s-%s-odometry" % (dataset, tag)))
         print(ate_row(dataset, "%s: front-end only" % tag, "%s-%s-fe-wsdf-lm" % (dataset, tag)))
         print(ate_row(dataset, "%s: --slam, wsdf-lm" % tag, "%s-%s-slam-wsdf-lm" % (dataset, tag)))
