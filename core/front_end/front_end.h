@@ -54,9 +54,9 @@ struct FrontEndOptions {
   /// `rotation_hypotheses_min_motion_m` or `rotation_hypotheses_min_motion_rad` (the heading error of wheel
   /// odometry grows with the motion). The choice between the matches is the odometry-prior score above. On
   /// logs with scans ~1 m apart a heading error of 10–15° leaves the odometry match in a local minimum (the
-  /// matcher's basin is a few degrees) and the no-motion guess won instead; docs/BENCHMARKS.md §9.2 (intel +
-  /// aces and their drifting variants:
-  /// --slam ATE summed over 10 logs 41.9 → 10.4 m). Empty: off. Part of the alternatives: only with
+  /// matcher's basin is a few degrees) and the no-motion guess won instead. docs/BENCHMARKS.md §9.2: on
+  /// intel, aces and their drifting variants --slam ATE summed over 10 logs 41.9 → 10.4 m; [7, 14, 21]° won
+  /// there but failed a held-out log. Empty: off. Part of the alternatives: only with
   /// `try_alternative_predictions`.
   std::vector<double> rotation_hypotheses_rad = {0.17453292519943295, 0.3490658503988659};  // 10°, 20°
   double rotation_hypotheses_min_motion_m = 0.3;

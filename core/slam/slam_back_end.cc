@@ -208,8 +208,8 @@ void SlamBackEnd::ExportState(SlamState* state) const {
   state->nodes.clear();
   for (const Node& node : nodes_)
     state->nodes.push_back({node.stamp, graph_->ScanPose(ScanNode(node.id)), node.T_local_base});
-  state->constraints
-      .clear();  // those of the last solution (an outlier left out of it is not part of the map)
+  // The constraints of the last solution: a closure the gate left out of it is not part of the map.
+  state->constraints.clear();
   for (const PoseGraphConstraint& c : graph_->constraints())
     if (c.enabled) state->constraints.push_back(c);
   state->T_global_local = T_global_local_;

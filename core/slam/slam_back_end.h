@@ -44,7 +44,7 @@ struct SlamBackEndOptions {
   AdaptiveVoxelFilterOptions loop_closure_voxel_filter;
   /// Candidates: finished submaps with a node (a scan inserted into them) within this distance of the scan's
   /// global estimate. Not the submap's origin: with scans ~1 m apart a submap spans ~100 m of corridor, and a
-  /// scan in its middle is far from its origin (docs/BENCHMARKS.md §9.3).
+  /// scan in its middle is far from its origin (docs/BENCHMARKS.md §9.2).
   double loop_closure_search_distance_m = 15.0;
   /// Budget per node: search loop closures for every n-th node only, against at most this many candidates
   /// (the nearest first). What is skipped is counted (SlamBackEndStats::candidates_skipped).
