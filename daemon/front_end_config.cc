@@ -111,28 +111,36 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   return errors;
 }
 
-std::vector<std::string> LoadFrontEndOptionsFile(const std::string& path,
-                                                 const std::vector<std::string>& known_sections,
-                                                 FrontEndOptions* options) {
-  YAML::Node root;
+std::vector<std::string> LoadConfigFile(const std::string& path, const std::vector<std::string>& sections,
+                                        YAML::Node* root) {
   try {
-    root = YAML::LoadFile(path);
+    *root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     return {path + ": " + e.what()};
   }
   std::vector<std::string> errors;
-  if (root.IsMap()) {
-    for (const auto& entry : root) {
+  if (root->IsMap()) {
+    for (const auto& entry : *root) {
       const std::string key = entry.first.Scalar();
-      if (key != "front_end" &&
-          std::find(known_sections.begin(), known_sections.end(), key) == known_sections.end()) {
-        errors.push_back(key + ": unknown section");
+      if (std::find(sections.begin(), sections.end(), key) == sections.end()) {
+        errors.push_back(path + ": " + key + ": unknown section");
       }
     }
-  } else if (root.IsDefined() && !root.IsNull()) {
-    errors.push_back("the document: expected a mapping");
+  } else if (root->IsDefined() && !root->IsNull()) {
+    errors.push_back(path + ": the document: expected a mapping");
   }
-  if (errors.empty()) errors = ReadFrontEndOptions(root.IsMap() ? root["front_end"] : YAML::Node(), options);
+  return errors;
+}
+
+std::vector<std::string> LoadFrontEndOptionsFile(const std::string& path,
+                                                 const std::vector<std::string>& known_sections,
+                                                 FrontEndOptions* options) {
+  std::vector<std::string> sections = known_sections;
+  sections.push_back("front_end");
+  YAML::Node root;
+  std::vector<std::string> errors = LoadConfigFile(path, sections, &root);
+  if (!errors.empty()) return errors;
+  errors = ReadFrontEndOptions(root.IsMap() ? root["front_end"] : YAML::Node(), options);
   for (std::string& error : errors) error = path + ": " + error;
   return errors;
 }

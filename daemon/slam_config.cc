@@ -79,16 +79,14 @@ std::vector<std::string> LoadSlamOptionsFile(const std::string& path,
                                              const std::vector<std::string>& known_sections,
                                              SlamSystemOptions* options) {
   std::vector<std::string> sections = known_sections;
+  sections.push_back("front_end");
   sections.push_back("slam");
-  std::vector<std::string> errors = LoadFrontEndOptionsFile(path, sections, &options->front_end);
-  if (!errors.empty()) return errors;
   YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    return {path + ": " + e.what()};
-  }
-  errors = ReadSlamOptions(root.IsMap() ? root["slam"] : YAML::Node(), options);
+  std::vector<std::string> errors = LoadConfigFile(path, sections, &root);
+  if (!errors.empty()) return errors;
+  const bool map = root.IsMap();
+  errors = ReadFrontEndOptions(map ? root["front_end"] : YAML::Node(), &options->front_end);
+  if (errors.empty()) errors = ReadSlamOptions(map ? root["slam"] : YAML::Node(), options);
   for (std::string& error : errors) error = path + ": " + error;
   return errors;
 }

@@ -86,8 +86,7 @@ void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::Offline
               b.submaps, b.optimizations, b.optimizer_iterations);
   std::printf(
       "loop closures     tried %zu, accepted %zu, rejected %zu, left out of the last optimisation %zu "
-      "(candidates over "
-      "budget %zu)\n",
+      "(candidates over budget %zu)\n",
       b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected, b.loop_closures_disabled,
       b.candidates_skipped);
   std::printf(
