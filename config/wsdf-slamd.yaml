@@ -16,6 +16,7 @@ state:
                                  # localised) robot relocalises by appearance over the whole map with this
                                  # bag-of-words vocabulary (relative to this file; config/vocabulary/README.md
                                  # says how it was trained). "" = branch and bound over the submaps instead.
+                                 # Mapping mode: saved states carry each submap's description in it.
 
 lidar:                           # RoboSense LiDAR over UDP
   model: rs16                    # rs16 | helios16p

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <utility>
 
+#include "core/localisation/saved_submap_appearance.h"
+
 namespace wsdf {
 namespace {
 
@@ -40,8 +42,17 @@ BowRelocalisationCandidateSource::BowRelocalisationCandidateSource(
       builder_(MakeQueryOptions(map, options.point_spacing_m)) {
   assert(options_.Validate().empty());
   const auto start = std::chrono::steady_clock::now();
-  for (const SlamStateSubmap& submap : map.submaps)
-    relocaliser_.AddSubmap(submap.submap, submap.T_global_grid());
+  for (std::size_t i = 0; i < map.submaps.size(); ++i) {
+    const SlamStateSubmap& submap = map.submaps[i];
+    std::string why;
+    if (std::optional<SubmapAppearance> saved = SavedAppearance(relocaliser_, map, i, &why)) {
+      relocaliser_.AddSubmap(submap.submap, submap.T_global_grid(), std::move(*saved));
+      ++submaps_from_map_;
+    } else {
+      if (why_described_.empty()) why_described_ = why;
+      relocaliser_.AddSubmap(submap.submap, submap.T_global_grid());
+    }
+  }
   database_build_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

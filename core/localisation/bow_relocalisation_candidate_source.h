@@ -31,7 +31,8 @@ struct BowRelocalisationOptions {
 };
 
 /// Relocalisation by appearance for the Localiser: a Relocaliser (bag of words, RANSAC, windowed branch and
-/// bound, LM) over every submap of the loaded map, built once at construction. It keeps the last scans it
+/// bound, LM) over every submap of the loaded map, built once at construction (from the map's saved
+/// descriptions where they fit). It keeps the last scans it
 /// observes; when the localiser is lost it builds a query map from them with a fresh front-end, relocalises
 /// it with no prior, and proposes the accepted pose (never an ambiguous one) as a verified candidate, so the
 /// localiser only refines it and confirms it over the next scans. Wherever the robot was carried, the
@@ -49,8 +50,12 @@ class BowRelocalisationCandidateSource final : public RelocalisationCandidateSou
   /// The last relocalisation's answer (status, confidence, timings) for logs and clients.
   const RelocalisationResult& last_result() const { return last_result_; }
   std::size_t queries() const { return queries_; }
-  /// Time to extract the features of every submap and fill the database (at construction).
+  /// Time to fill the database at construction: the descriptions saved with the map are used where they
+  /// were made with this vocabulary and these feature options; the other submaps are described afresh.
   double database_build_ms() const { return database_build_ms_; }
+  std::size_t submaps_from_map() const { return submaps_from_map_; }
+  /// Why the first submap described afresh was not taken from the map (empty when none was).
+  const std::string& why_described() const { return why_described_; }
 
  private:
   RelocalisationResult Query(std::size_t scans) const;
@@ -63,6 +68,8 @@ class BowRelocalisationCandidateSource final : public RelocalisationCandidateSou
   RelocalisationResult last_result_;
   std::size_t queries_ = 0;
   double database_build_ms_ = 0.0;
+  std::size_t submaps_from_map_ = 0;
+  std::string why_described_;
 };
 
 }  // namespace wsdf

@@ -6,6 +6,7 @@ find_package(ZLIB REQUIRED)
 add_library(wsdf_relocalisation STATIC
   # The Localiser's relocalisation by appearance lives with the localiser's sources but needs this library.
   ../localisation/bow_relocalisation_candidate_source.cc
+  ../localisation/saved_submap_appearance.cc
   bow_database.cc
   bow_vector.cc
   geometric_verifier.cc

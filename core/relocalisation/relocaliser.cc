@@ -4,6 +4,8 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <mutex>
+#include <utility>
 
 namespace wsdf {
 namespace {
@@ -18,7 +20,19 @@ struct Relocaliser::Entry {
   std::shared_ptr<const Submap> submap;
   Pose2D T_global_grid;
   SubmapFeatures features;
-  std::unique_ptr<BranchAndBoundScanMatcher> matcher;  // window: the hypothesis window
+  BranchAndBoundOptions matcher_options;  // window: the hypothesis window
+  // Built on the entry's first verification (its precomputation costs ~10 ms per submap, most of a map's
+  // database build otherwise); call_once keeps Relocalise const and thread-safe.
+  mutable std::once_flag matcher_once;
+  mutable std::unique_ptr<BranchAndBoundScanMatcher> matcher;
+
+  const BranchAndBoundScanMatcher& Matcher() const {
+    std::call_once(matcher_once, [this] {
+      matcher = std::make_unique<BranchAndBoundScanMatcher>(
+          ProbabilityGrid::FromOccupancyGrid(submap->grid()), matcher_options);
+    });
+    return *matcher;
+  }
 };
 
 BranchAndBoundOptions RelocaliserOptions::DefaultVerificationOptions() {
@@ -60,6 +74,8 @@ std::string_view ToString(RelocalisationStatus status) {
 Relocaliser::Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const RelocaliserOptions& options)
     : vocabulary_(std::move(vocabulary)),
       options_(options),
+      vocabulary_id_(vocabulary_->Id()),
+      features_id_(options.features.Id()),
       extractor_(options.features),
       verifier_(options.geometry) {
   assert(vocabulary_ != nullptr);
@@ -68,18 +84,31 @@ Relocaliser::Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const Rel
 
 Relocaliser::~Relocaliser() = default;
 
+SubmapAppearance Relocaliser::Describe(const Submap& submap) const {
+  SubmapAppearance appearance;
+  appearance.features = extractor_.Extract(ProbabilityGrid::FromOccupancyGrid(submap.grid()));
+  appearance.bow = vocabulary_->Transform(appearance.features.descriptors);
+  return appearance;
+}
+
 std::size_t Relocaliser::AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid) {
-  const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(submap->grid());
+  SubmapAppearance appearance = Describe(*submap);
+  return AddSubmap(std::move(submap), T_global_grid, std::move(appearance));
+}
+
+std::size_t Relocaliser::AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid,
+                                   SubmapAppearance appearance) {
+  assert(appearance.features.keypoints_m.size() == appearance.features.descriptors.size());
   auto entry = std::make_unique<Entry>();
-  entry->features = extractor_.Extract(grid);
-  database_.Add(submap->id(), vocabulary_->Transform(entry->features.descriptors));
-  entry->submap = std::move(submap);
-  entry->T_global_grid = T_global_grid;
+  entry->features = std::move(appearance.features);
+  database_.Add(submap->id(), appearance.bow);
   BranchAndBoundOptions window = options_.verification;
   window.window_x_m = options_.hypothesis_window_m;
   window.window_y_m = options_.hypothesis_window_m;
   window.window_yaw_rad = options_.hypothesis_window_rad;
-  entry->matcher = std::make_unique<BranchAndBoundScanMatcher>(grid, window);
+  entry->matcher_options = window;
+  entry->submap = std::move(submap);
+  entry->T_global_grid = T_global_grid;
   const std::size_t count = entry->features.descriptors.size();
   entries_.push_back(std::move(entry));
   return count;
@@ -96,8 +125,9 @@ void Relocaliser::Verify(const Entry& entry, std::span<const Eigen::Vector2d> po
                          const Pose2D& T_grid_sensor_guess, VerifiedCandidate* candidate) const {
   const auto start = std::chrono::steady_clock::now();
   candidate->searched = true;
-  const BranchAndBoundResult coarse = full_window ? entry.matcher->MatchFullWindow(points_sensor)
-                                                  : entry.matcher->Match(T_grid_sensor_guess, points_sensor);
+  const BranchAndBoundScanMatcher& matcher = entry.Matcher();
+  const BranchAndBoundResult coarse = full_window ? matcher.MatchFullWindow(points_sensor)
+                                                  : matcher.Match(T_grid_sensor_guess, points_sensor);
   candidate->found = coarse.found;
   candidate->match_score = coarse.score;
   Pose2D T_grid_sensor = coarse.T_map_sensor;

@@ -58,6 +58,12 @@ struct RelocaliserOptions {
   std::string Validate() const;
 };
 
+/// What the database knows of a submap: its features and their bag-of-words vector.
+struct SubmapAppearance {
+  SubmapFeatures features;
+  BowVector bow;
+};
+
 enum class RelocalisationStatus { kAccepted, kAmbiguous, kNotFound };
 std::string_view ToString(RelocalisationStatus status);
 
@@ -110,8 +116,16 @@ class Relocaliser {
   Relocaliser(const Relocaliser&) = delete;
   Relocaliser& operator=(const Relocaliser&) = delete;
 
-  /// Adds a finished submap whose grid (local) frame sits at `T_global_grid`. Returns its feature count.
+  /// Adds a finished submap whose grid (local) frame sits at `T_global_grid`: its features are extracted
+  /// and turned into a bag of words (Describe). Its branch-and-bound precomputation is built when the
+  /// submap is first verified. Returns its feature count.
   std::size_t AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid);
+  /// The same with a description made before: by Describe() with these options and this vocabulary (as a
+  /// saved map keeps it), so that the features need not be extracted again.
+  std::size_t AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid,
+                        SubmapAppearance appearance);
+  /// The features of a submap's probability grid and their bag of words.
+  SubmapAppearance Describe(const Submap& submap) const;
 
   /// `query_map`: the local map for the features; `T_local_sensor`: the pose in it of the sensor whose global
   /// pose is wanted; `points_sensor`: points in that sensor's frame (typically the local map's points seen
@@ -123,6 +137,10 @@ class Relocaliser {
 
   std::size_t num_submaps() const { return entries_.size(); }
   const RelocaliserOptions& options() const { return options_; }
+  const Vocabulary& vocabulary() const { return *vocabulary_; }
+  /// Vocabulary::Id() and SubmapFeatureOptions::Id() of what Describe uses (computed once).
+  const std::string& vocabulary_id() const { return vocabulary_id_; }
+  const std::string& features_id() const { return features_id_; }
 
  private:
   struct Entry;
@@ -134,6 +152,8 @@ class Relocaliser {
 
   std::shared_ptr<const Vocabulary> vocabulary_;
   RelocaliserOptions options_;
+  std::string vocabulary_id_;
+  std::string features_id_;
   SubmapFeatureExtractor extractor_;
   GeometricVerifier verifier_;
   BowDatabase database_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <opencv2/core.hpp>
@@ -70,6 +71,16 @@ std::string SubmapFeatureOptions::Validate() const {
     return "FAST thresholds must satisfy 1 <= min_fast_threshold <= fast_threshold";
   if (!(blur_sigma_px >= 0.0) || blur_sigma_px > 10.0) return "blur_sigma_px must be in [0, 10]";
   return {};
+}
+
+std::string SubmapFeatureOptions::Id() const {
+  char text[192];
+  std::snprintf(text, sizeof(text),
+                "orb-v1 opencv-%s max_features=%d cell_size_px=%d fast_threshold=%d/%d blur_sigma_px=%.17g "
+                "unknown_as_free=%d",
+                CV_VERSION, max_features, cell_size_px, fast_threshold, min_fast_threshold, blur_sigma_px,
+                unknown_as_free ? 1 : 0);
+  return text;
 }
 
 GridImage RenderGridImage(const ProbabilityGrid& grid, int pad_px, bool unknown_as_free) {

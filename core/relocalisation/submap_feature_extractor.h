@@ -28,6 +28,9 @@ struct SubmapFeatureOptions {
   bool unknown_as_free = true;
 
   std::string Validate() const;
+  /// Names everything that shapes the features (these options and the OpenCV version, whose ORB computes
+  /// the descriptors): features saved with one id are reused only under the same id.
+  std::string Id() const;
 };
 
 /// Counters of one extraction.

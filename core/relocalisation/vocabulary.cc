@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -255,6 +256,15 @@ std::string Vocabulary::Serialize() const {
   }
   PutU32(Crc32(reinterpret_cast<const unsigned char*>(out.data()), out.size()), &out);
   return out;
+}
+
+std::string Vocabulary::Id() const {
+  const std::string bytes = Serialize();
+  const auto* tail = reinterpret_cast<const unsigned char*>(bytes.data() + bytes.size() - 4);
+  char text[96];
+  std::snprintf(text, sizeof(text), "wsdfvoc-k%d-d%d-w%zu-crc32-%08x", branching_, depth_, num_words_,
+                static_cast<unsigned>(GetU32(tail)));
+  return text;
 }
 
 bool Vocabulary::Parse(std::string_view bytes, Vocabulary* vocabulary, std::string* error) {

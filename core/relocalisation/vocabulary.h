@@ -49,6 +49,10 @@ class Vocabulary {
   /// Parses Serialize()'s bytes; on failure returns false and says why in `error` (never crashes).
   static bool Parse(std::string_view bytes, Vocabulary* vocabulary, std::string* error);
   std::string Serialize() const;
+  /// Identifies the vocabulary by its shape and the CRC-32 of Serialize()'s bytes
+  /// ("wsdfvoc-k10-d3-w1000-crc32-1a2b3c4d"): bag-of-words vectors saved with a map are reused only when the
+  /// loaded vocabulary has the same id.
+  std::string Id() const;
 
   /// The leaf a descriptor falls into (greedy descent, nearest child by Hamming distance).
   std::uint32_t WordOf(const OrbDescriptor& descriptor) const;

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/back_end/pose_graph_2d.h"
 #include "core/common/pose2d.h"
@@ -13,17 +16,30 @@
 
 namespace wsdf {
 
-/// One word of a submap's bag-of-words vector (filled by core/relocalisation/ once it exists; empty today).
+/// One word of a submap's bag-of-words vector.
 struct BowWord {
   std::uint32_t word_id = 0;
-  float weight = 0.0f;
+  double weight = 0.0;
+};
+
+/// What relocalisation by appearance (core/relocalisation/) extracted from a submap, kept with the map so
+/// that a loaded map need not render and describe every submap again: the keypoints (metres, in the submap's
+/// grid frame) with their 32-byte ORB descriptors, and the bag-of-words vector of those descriptors in the
+/// state's vocabulary (sorted by word id, weights L1-normalised). Empty when the map was saved without a
+/// vocabulary.
+struct SlamStateSubmapDescription {
+  std::vector<Eigen::Vector2d> keypoints_m;
+  std::vector<std::array<std::uint8_t, 32>> descriptors;
+  std::vector<BowWord> bow;
+
+  bool empty() const { return descriptors.empty() && bow.empty(); }
 };
 
 /// A frozen submap of a saved map with its optimised global pose.
 struct SlamStateSubmap {
-  std::shared_ptr<const Submap> submap;  ///< Cells in the submap's grid (front-end local) frame.
-  Pose2D T_global_submap;                ///< Optimised pose of the submap node (its first scan).
-  std::vector<BowWord> bow;              ///< Bag-of-words vector; empty until the vocabulary exists.
+  std::shared_ptr<const Submap> submap;    ///< Cells in the submap's grid (front-end local) frame.
+  Pose2D T_global_submap;                  ///< Optimised pose of the submap node (its first scan).
+  SlamStateSubmapDescription description;  ///< For relocalisation; see SlamState::vocabulary_id.
 
   /// Pose of the grid frame the submap's cells are stored in.
   Pose2D T_global_grid() const { return T_global_submap * submap->T_local_submap().inverse(); }
@@ -49,8 +65,10 @@ struct SlamState {
   /// Pose-graph constraints; scan ids index `nodes`, submap ids index `submaps`.
   std::vector<PoseGraphConstraint> constraints;
   Pose2D T_global_local;
-  /// Which vocabulary the BoW vectors refer to; empty until core/relocalisation/ provides one.
+  /// The vocabulary (Vocabulary::Id()) and the feature options (SubmapFeatureOptions::Id()) the submaps'
+  /// descriptions were made with; both empty when the submaps are not described.
   std::string vocabulary_id;
+  std::string features_id;
 };
 
 /// The first map-shaping option that differs between `a` and `b` ("front_end.kind: wsdf-lm vs hector-gn"),

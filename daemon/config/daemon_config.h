@@ -85,7 +85,9 @@ struct StateConfig {
   /// localised robot relocalises by appearance over the whole map (a lookup, RANSAC and one small
   /// branch-and-bound window per candidate; docs/BENCHMARKS.md §13). Empty: branch and bound over the submaps
   /// near the last good pose, or over every submap at start (seconds on a large map). Relative paths are
-  /// relative to the config file.
+  /// relative to the config file. Mapping mode with `save_state`: every saved state also carries each
+  /// submap's description in this vocabulary (features and bag of words), which localisation mode with the
+  /// same vocabulary loads instead of describing every submap again.
   std::filesystem::path relocalisation_vocabulary;
 
   /// The file a save under `name` writes the state to, and the file `load_state` names.

@@ -5,6 +5,8 @@
 #include <system_error>
 #include <utility>
 
+#include "core/localisation/bow_relocalisation_candidate_source.h"
+#include "core/localisation/saved_submap_appearance.h"
 #include "core/map/occupancy_grid.h"
 #include "core/matching/scan_to_map_matcher.h"
 #include "core/submaps/composite_map_image.h"
@@ -217,9 +219,26 @@ SlamState BackEndWorker::ExportState(const Pose2D& T_user_map) const {
   return state;
 }
 
-void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* reply) const {
-  const SlamState state = ExportState(request.T_user_map);
+void BackEndWorker::SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary) {
+  describer_ = std::make_unique<Relocaliser>(std::move(vocabulary),
+                                             BowRelocalisationOptions::DefaultRelocaliserOptions());
+}
+
+void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* reply) {
+  SlamState state = ExportState(request.T_user_map);
   if (state.submaps.empty()) return;  // Nothing to localise against yet: no state file (and no field).
+  if (describer_) {
+    // Exported submaps are finished (immutable) and in id order, so a description made at an earlier save
+    // still holds.
+    for (std::size_t i = 0; i < state.submaps.size(); ++i) {
+      if (i == descriptions_.size())
+        descriptions_.push_back(ToDescription(describer_->Describe(*state.submaps[i].submap)));
+      state.submaps[i].description = descriptions_[i];
+    }
+    state.vocabulary_id = describer_->vocabulary_id();
+    state.features_id = describer_->features_id();
+    reply->details["state_vocabulary"] = state.vocabulary_id;
+  }
   const std::string file = request.name + ".wsdfstate";
   std::string error;
   if (!SaveSlamStateFile(options_.state_directory / file, state, &error)) {

@@ -19,6 +19,8 @@
 #include "core/common/stamped_pose2d.h"
 #include "core/front_end/front_end.h"
 #include "core/map/map_image.h"
+#include "core/relocalisation/relocaliser.h"
+#include "core/relocalisation/vocabulary.h"
 #include "core/slam/slam_back_end.h"
 #include "core/slam/slam_state.h"
 #include "core/submaps/submap.h"
@@ -95,6 +97,11 @@ class BackEndWorker {
 
   /// The front-end's options, saved in the state file (the map shape). Before Start().
   void SetFrontEndOptions(const FrontEndOptions& options) { front_end_options_ = options; }
+  /// With a vocabulary, every saved state also carries each submap's description for relocalisation by
+  /// appearance (features and bag of words, core/localisation/saved_submap_appearance.h), made once per
+  /// finished submap at its first save, so that localisation mode loads the database instead of describing
+  /// every submap again. Before Start().
+  void SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary);
   void Start();
   /// Queues a scan from the front-end (never blocks; see BackEndWorkerOptions::queue_capacity).
   void Submit(BackEndScan&& scan) { scans_.Push(std::move(scan)); }
@@ -149,7 +156,7 @@ class BackEndWorker {
   void PublishCounters();
   void Save(const SaveRequest& request);
   /// Adds `<name>.wsdfstate` to a successful reply of SaveMapFiles (or turns it into a failure).
-  void SaveState(const SaveRequest& request, daemon::ServiceReply* reply) const;
+  void SaveState(const SaveRequest& request, daemon::ServiceReply* reply);
   std::vector<StampedPose2D> OptimisedTrajectory(const Pose2D& T_user_map) const;
   MapImage RenderMap(const Pose2D& T_user_map) const;
 
@@ -165,6 +172,8 @@ class BackEndWorker {
   std::vector<std::shared_ptr<const Submap>> finished_submaps_;
   std::deque<RecentScan> recent_scans_;
   bool finished_ = false;
+  std::unique_ptr<Relocaliser> describer_;                // null: states are saved without descriptions
+  std::vector<SlamStateSubmapDescription> descriptions_;  // by submap id, of finished submaps
   // Published to other threads.
   mutable std::mutex correction_mutex_;
   Pose2D T_global_local_;

@@ -54,9 +54,13 @@ LocalisationMode::LocalisationMode(SlamState map, const LocaliserOptions& option
 
 std::string LocalisationMode::RelocalisationDescription() const {
   if (!bow_) return "relocalisation by branch and bound over the submaps (no vocabulary)";
-  return "relocalisation by appearance (bag of words over " + std::to_string(map_.submaps.size()) +
-         " submaps, database built in " + std::to_string(static_cast<int>(bow_->database_build_ms())) +
-         " ms)";
+  std::string text = "relocalisation by appearance (bag of words over " +
+                     std::to_string(map_.submaps.size()) + " submaps, " +
+                     std::to_string(bow_->submaps_from_map()) +
+                     " of them as described in the map; database built in " +
+                     std::to_string(static_cast<int>(bow_->database_build_ms())) + " ms)";
+  if (!bow_->why_described().empty()) text += "; described afresh: " + bow_->why_described();
+  return text;
 }
 
 LocalisedPose LocalisationMode::AddScan(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base) {
@@ -138,7 +142,8 @@ nlohmann::json LocalisationMode::StatusJson() const {
           {"set_pose_requests", set_pose_requests_},
           {"relocalise_requests", relocalise_requests_},
           {"bow_queries", bow_queries_},
-          {"bow_database_build_ms", bow_ ? bow_->database_build_ms() : 0.0}};
+          {"bow_database_build_ms", bow_ ? bow_->database_build_ms() : 0.0},
+          {"bow_submaps_from_map", bow_ ? bow_->submaps_from_map() : 0}};
 }
 
 }  // namespace wsdf::runtime

@@ -13,6 +13,7 @@
 
 #include "core/front_end/scan_filter.h"
 #include "core/slam/slam_system.h"
+#include "daemon/files/vocabulary_file.h"
 #include "daemon/runtime/process_cpu_meter.h"
 #include "daemon/runtime/realtime_setup.h"
 #include "drivers/robosense/robosense_angle_file.h"
@@ -91,6 +92,16 @@ std::string Pipeline::LoadState() {
 std::string Pipeline::Start() {
   start_time_ = SteadyClock::now();
   if (std::string error = LoadState(); !error.empty()) return error;
+  if (!localisation_ && config_.state.save_state && !config_.state.relocalisation_vocabulary.empty()) {
+    // Before any socket, as LoadState: a vocabulary that cannot be read is a configuration error.
+    std::string error;
+    std::shared_ptr<const Vocabulary> vocabulary =
+        LoadVocabularyFile(config_.state.relocalisation_vocabulary, &error);
+    if (!vocabulary) return "state.relocalisation_vocabulary: " + error;
+    logger_->info("saved states will describe their submaps for relocalisation with {}",
+                  config_.state.relocalisation_vocabulary.string());
+    back_end_.SetDescriptionVocabulary(std::move(vocabulary));
+  }
   std::optional<robosense::RoboSenseCalibration> calibration;
   if (!config_.lidar.calibration_file.empty()) {
     robosense::AngleFileResult file = robosense::LoadAngleFile(config_.lidar.calibration_file);

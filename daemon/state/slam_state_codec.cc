@@ -117,10 +117,20 @@ void ToProto(FrontEndKind kind, const SlamStateSubmap& saved, state::Submap* out
     for (int l = 0; l < matcher.levels(); ++l) ToProto(matcher.level(l), out->add_occupancy_levels());
   }
   ToProto(submap.grid(), out->mutable_grid());
-  for (const BowWord& word : saved.bow) {
+  const SlamStateSubmapDescription& description = saved.description;
+  for (const BowWord& word : description.bow) {
     out->mutable_bow()->add_word_id(word.word_id);
     out->mutable_bow()->add_weight(word.weight);
   }
+  state::SubmapFeatures* features = out->mutable_features();
+  for (const Eigen::Vector2d& keypoint : description.keypoints_m) {
+    features->add_x_m(keypoint.x());
+    features->add_y_m(keypoint.y());
+  }
+  std::string* descriptors = features->mutable_descriptors();
+  descriptors->reserve(description.descriptors.size() * 32);
+  for (const auto& descriptor : description.descriptors)
+    descriptors->append(reinterpret_cast<const char*>(descriptor.data()), descriptor.size());
 }
 
 state::Constraint::Kind ToProto(ConstraintKind kind) {
@@ -161,6 +171,7 @@ std::string EncodeSlamState(const SlamState& state) {
   for (const PoseGraphConstraint& c : state.constraints) ToProto(c, message.add_constraints());
   ToProto(state.T_global_local, message.mutable_t_global_local());
   message.set_vocabulary_id(state.vocabulary_id);
+  message.set_features_id(state.features_id);
 
   std::string payload;
   const bool serialised = message.SerializeToString(&payload);

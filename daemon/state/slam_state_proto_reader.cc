@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <utility>
 
@@ -123,6 +124,30 @@ bool SlamStateProtoReader::ReadOccupancyLayer(const state::OccupancyLayer& messa
   return true;
 }
 
+bool SlamStateProtoReader::ReadDescription(const state::Submap& message, SlamStateSubmapDescription* out) {
+  const state::BowVector& bow = message.bow();
+  if (bow.word_id_size() != bow.weight_size()) return Fail("bag-of-words arrays of different lengths");
+  for (int i = 0; i < bow.word_id_size(); ++i) {
+    if (!Finite(bow.weight(i)) || bow.weight(i) < 0.0)
+      return Fail("bag-of-words weight is negative or not finite");
+    if (i > 0 && bow.word_id(i) <= bow.word_id(i - 1)) return Fail("bag-of-words word ids not increasing");
+    out->bow.push_back({bow.word_id(i), bow.weight(i)});
+  }
+  const state::SubmapFeatures& features = message.features();
+  const std::size_t count = static_cast<std::size_t>(features.x_m_size());
+  if (features.y_m_size() != features.x_m_size() || features.descriptors().size() != count * 32)
+    return Fail("submap features: keypoint and descriptor arrays of different lengths");
+  out->keypoints_m.reserve(count);
+  out->descriptors.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const int k = static_cast<int>(i);
+    if (!Finite(features.x_m(k)) || !Finite(features.y_m(k))) return Fail("submap keypoint is not finite");
+    out->keypoints_m.emplace_back(features.x_m(k), features.y_m(k));
+    std::memcpy(out->descriptors[i].data(), features.descriptors().data() + 32 * i, 32);
+  }
+  return true;
+}
+
 bool SlamStateProtoReader::ReadSubmap(const state::Submap& message, int id, const FrontEndOptions& options,
                                       SlamStateSubmap* out) {
   if (message.id() != id) return Fail("submap ids are not 0, 1, 2, ...");
@@ -150,12 +175,7 @@ bool SlamStateProtoReader::ReadSubmap(const state::Submap& message, int id, cons
   }
   OccupancyGrid grid(options.submaps.grid);
   if (!ReadOccupancyLayer(message.grid(), &grid)) return false;
-  if (message.bow().word_id_size() != message.bow().weight_size())
-    return Fail("bag-of-words arrays of different lengths");
-  for (int i = 0; i < message.bow().word_id_size(); ++i) {
-    if (!std::isfinite(message.bow().weight(i))) return Fail("bag-of-words weight is not finite");
-    out->bow.push_back({message.bow().word_id(i), message.bow().weight(i)});
-  }
+  if (!ReadDescription(message, &out->description)) return false;
   out->submap = Submap::Restore(id, T_local_submap, std::move(matcher), std::move(grid),
                                 static_cast<std::size_t>(message.num_scans()));
   return true;
@@ -215,6 +235,7 @@ bool SlamStateProtoReader::Read(const state::SlamState& message, SlamState* out)
   }
   if (!ReadPose(message.t_global_local(), "T_global_local", &out->T_global_local)) return false;
   out->vocabulary_id = message.vocabulary_id();
+  out->features_id = message.features_id();
   return true;
 }
 

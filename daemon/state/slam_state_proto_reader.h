@@ -29,6 +29,7 @@ class SlamStateProtoReader {
                   const google::protobuf::RepeatedField<std::int32_t>& y, int values, const char* what);
   bool ReadWsdfLayer(const state::WsdfLayer& message, WsdfMap* map);
   bool ReadOccupancyLayer(const state::OccupancyLayer& message, OccupancyGrid* grid);
+  bool ReadDescription(const state::Submap& message, SlamStateSubmapDescription* out);
   bool ReadSubmap(const state::Submap& message, int id, const FrontEndOptions& options, SlamStateSubmap* out);
   bool ReadConstraint(const state::Constraint& message, std::size_t nodes, std::size_t submaps,
                       PoseGraphConstraint* out);

@@ -89,6 +89,7 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
   std::unique_ptr<RelocalisationCandidateSource> candidates;
   double database_build_ms = -1.0;
   std::size_t database_words = 0;
+  std::size_t submaps_from_map = 0;
   if (!command.relocalise_vocabulary.empty()) {
     const std::shared_ptr<const Vocabulary> vocabulary =
         LoadVocabularyFile(command.relocalise_vocabulary, &error);
@@ -100,6 +101,9 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
     auto bow =
         std::make_unique<BowRelocalisationCandidateSource>(map, vocabulary, BowRelocalisationOptions{});
     database_build_ms = bow->database_build_ms();
+    submaps_from_map = bow->submaps_from_map();
+    if (!bow->why_described().empty())
+      std::printf("relocalisation    submaps described afresh: %s\n", bow->why_described().c_str());
     candidates = std::move(bow);
   }
   LocalisationOfflineRunner runner(map, LocaliserOptions{}, std::move(candidates));
@@ -116,7 +120,8 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
     summary["relocalisation"] = {{"source", "bag-of-words"},
                                  {"vocabulary", command.relocalise_vocabulary},
                                  {"words", database_words},
-                                 {"database_build_ms", database_build_ms}};
+                                 {"database_build_ms", database_build_ms},
+                                 {"submaps_described_in_map", submaps_from_map}};
   if (!outputs->Stage(trajectory_path, FormatTumTrajectory(runner.trajectory()), &error) ||
       (!summary_json.empty() && !outputs->Stage(summary_json, summary.dump(2) + "\n", &error)) ||
       !outputs->Commit(&error)) {

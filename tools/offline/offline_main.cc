@@ -14,8 +14,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/localisation/bow_relocalisation_candidate_source.h"
+#include "core/localisation/saved_submap_appearance.h"
 #include "daemon/files/output_set.h"
 #include "daemon/files/tum_trajectory_file.h"
+#include "daemon/files/vocabulary_file.h"
 #include "daemon/map_writer.h"
 #include "daemon/slam_config.h"
 #include "daemon/state/slam_state_codec.h"
@@ -126,8 +129,17 @@ int main(int argc, char** argv) {
   auto* slam_flag =
       app.add_flag("--slam", slam, "run the whole SLAM system: submaps, loop closure, pose graph");
   std::string save_state;
-  app.add_option("--save-state", save_state, "with --slam: save the map (submaps + pose graph) to this file")
-      ->needs(slam_flag);
+  auto* save_state_option = app.add_option("--save-state", save_state,
+                                           "with --slam: save the map (submaps + pose graph) to this file")
+                                ->needs(slam_flag);
+  std::string state_vocabulary;
+  app.add_option(
+         "--state-vocabulary", state_vocabulary,
+         "with --save-state: also save each submap's description for relocalisation (features and bag "
+         "of words in this vocabulary, e.g. config/vocabulary/wsdf-orb-k10d3.voc), so that "
+         "--localise --relocalise-vocabulary with the same vocabulary need not describe the map again")
+      ->needs(save_state_option)
+      ->check(CLI::ExistingFile);
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
   app.add_option("--config", config_path,
@@ -208,6 +220,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  std::shared_ptr<const wsdf::Vocabulary> description_vocabulary;
+  if (!state_vocabulary.empty() &&
+      !(description_vocabulary = wsdf::LoadVocabularyFile(state_vocabulary, &error))) {
+    std::fprintf(stderr, "wsdf-offline: --state-vocabulary: %s\n", error.c_str());
+    return 2;
+  }
   if (localise.enabled()) {
     return wsdf::RunLocaliseCommand(localise, log, options, max_scans, trajectory_path, summary_json,
                                     &outputs);
@@ -228,6 +246,12 @@ int main(int argc, char** argv) {
     slam_runner.Run(log, on_scan, save_state.empty() ? nullptr : &state);
   else
     runner.Run(log, on_scan);
+  std::size_t described = 0;
+  if (description_vocabulary) {
+    const wsdf::Relocaliser describer(description_vocabulary,
+                                      wsdf::BowRelocalisationOptions::DefaultRelocaliserOptions());
+    described = wsdf::DescribeSubmaps(describer, &state);
+  }
   const auto& trajectory = slam ? slam_runner.trajectory() : runner.trajectory();
   const wsdf::OfflineRunReport& report = slam ? slam_runner.report() : runner.report();
 
@@ -250,7 +274,8 @@ int main(int argc, char** argv) {
   if (slam) PrintSlamSummary(slam_runner, report);
   std::printf("wrote             %s, %s.{pgm,yaml,png}\n", trajectory_path.c_str(), map_prefix.c_str());
   if (!save_state.empty())
-    std::printf("saved state       %s (%zu submaps, %zu nodes)\n", save_state.c_str(), state.submaps.size(),
-                state.nodes.size());
+    std::printf("saved state       %s (%zu submaps, %zu nodes, %zu submaps described%s%s)\n",
+                save_state.c_str(), state.submaps.size(), state.nodes.size(), described,
+                described > 0 ? " with " : "", state.vocabulary_id.c_str());
   return 0;
 }

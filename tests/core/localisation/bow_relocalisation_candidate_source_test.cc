@@ -8,43 +8,15 @@
 #include <gtest/gtest.h>
 
 #include "core/localisation/localiser.h"
-#include "tests/core/relocalisation/relocalisation_test_world.h"
+#include "tests/core/localisation/distinct_rooms_map.h"
 
 namespace wsdf {
 namespace {
 
-constexpr double kSpacingM = 40.0;
-constexpr int kRooms = 4;
+using testing::kRooms;
+using testing::kSpacingM;
 
-struct TestMap {
-  SlamState state;
-  std::shared_ptr<const Vocabulary> vocabulary;
-};
-
-// One frozen submap per room (grid frame = world frame), the vocabulary trained on them (a closed world).
-const TestMap& Map() {
-  static const TestMap map = [] {
-    TestMap m;
-    const testing::SyntheticWorld world = testing::DistinctRooms(kRooms, kSpacingM);
-    std::vector<std::vector<OrbDescriptor>> documents;
-    const SubmapFeatureExtractor extractor{SubmapFeatureOptions{}};
-    for (int r = 0; r < kRooms; ++r) {
-      auto submap = testing::SubmapFromScans(
-          world, r, testing::PosesInRoom(Eigen::Vector2d(r * kSpacingM + 4.0, 3.0), 8, 0.1 * r));
-      documents.push_back(extractor.Extract(ProbabilityGrid::FromOccupancyGrid(submap->grid())).descriptors);
-      SlamStateSubmap saved;
-      saved.T_global_submap = submap->T_local_submap();  // so that T_global_grid() is the identity
-      saved.submap = std::move(submap);
-      m.state.submaps.push_back(std::move(saved));
-    }
-    VocabularyOptions options;
-    options.branching = 8;
-    options.depth = 3;
-    m.vocabulary = std::make_shared<Vocabulary>(Vocabulary::Train(documents, options));
-    return m;
-  }();
-  return map;
-}
+const testing::TestMap& Map() { return testing::DistinctRoomsMap(); }
 
 // The robot's path in room `r`: a slow arc from a start pose.
 Pose2D PathPose(int r, int i) {

@@ -194,6 +194,36 @@ TEST_F(PipelineTest, SavedStateIsLoadedForLocalisationAndNeverWritten) {
   EXPECT_EQ(std::filesystem::last_write_time(file), written);
 }
 
+TEST_F(PipelineTest, SavedStateCarriesTheSubmapDescriptions) {
+  const std::filesystem::path vocabulary =
+      std::filesystem::path(WSDF_SOURCE_DIR) / "config/vocabulary/wsdf-orb-k10d3.voc";
+  {
+    DaemonConfig config = Config(true);
+    config.state.relocalisation_vocabulary = vocabulary;
+    Pipeline mapping(config, Logger());
+    ASSERT_EQ(mapping.Start(), "");
+    SendRecording(mapping, true);
+    ASSERT_TRUE(mapping.Stop());
+  }
+  SlamState saved;
+  std::string error;
+  ASSERT_TRUE(LoadSlamStateFile(dir_ / "state" / "last.wsdfstate", FrontEndOptions{}, &saved, &error))
+      << error;
+  ASSERT_FALSE(saved.submaps.empty());
+  EXPECT_EQ(saved.vocabulary_id.rfind("wsdfvoc-k10-d3-w1000-crc32-", 0), 0u) << saved.vocabulary_id;
+  EXPECT_FALSE(saved.features_id.empty());
+  for (const SlamStateSubmap& submap : saved.submaps) {
+    EXPECT_FALSE(submap.description.descriptors.empty());
+    EXPECT_EQ(submap.description.keypoints_m.size(), submap.description.descriptors.size());
+  }
+  DaemonConfig config = Config(true, false, "last");
+  config.state.relocalisation_vocabulary = vocabulary;
+  Pipeline localisation(config, Logger());
+  ASSERT_EQ(localisation.Start(), "");
+  EXPECT_EQ(localisation.Status()["localisation"]["bow_submaps_from_map"], saved.submaps.size());
+  EXPECT_TRUE(localisation.Stop());
+}
+
 TEST_F(PipelineTest, ABadStateFileIsRefusedBeforeAnySocketOpens) {
   std::filesystem::create_directories(dir_ / "state");
   std::ofstream(dir_ / "state" / "cut.wsdfstate", std::ios::binary) << "WSDFSTAT\x01";
@@ -222,6 +252,13 @@ TEST_F(PipelineTest, ABadRelocalisationVocabularyIsRefusedBeforeAnySocketOpens) 
   absent_config.state.relocalisation_vocabulary = dir_ / "absent.voc";
   Pipeline absent(absent_config, Logger());
   EXPECT_NE(absent.LoadState().find("absent.voc"), std::string::npos);
+  // Mapping mode reads the vocabulary too (its saved states describe their submaps with it).
+  DaemonConfig mapping_config = Config(true);
+  mapping_config.state.relocalisation_vocabulary = dir_ / "garbage.voc";
+  Pipeline mapping(mapping_config, Logger());
+  const std::string mapping_error = mapping.Start();
+  EXPECT_EQ(mapping_error.rfind("state.relocalisation_vocabulary:", 0), 0u) << mapping_error;
+  EXPECT_EQ(mapping.msop_port(), 0);
 }
 
 TEST_F(PipelineTest, CanFramesAreMappedIntoTheLidarClockOfAFastReplay) {

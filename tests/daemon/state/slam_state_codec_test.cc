@@ -1,5 +1,8 @@
 #include "daemon/state/slam_state_codec.h"
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -10,9 +13,28 @@
 namespace wsdf {
 namespace {
 
+/// The synthetic state with made-up descriptions of its submaps (the codec does not interpret them).
+SlamState DescribedState(FrontEndKind kind) {
+  SlamState state = testing::MakeSyntheticSlamState(kind);
+  state.vocabulary_id = "wsdfvoc-k2-d1-w2-crc32-00000000";
+  state.features_id = "orb-v1 test";
+  for (std::size_t s = 0; s < state.submaps.size(); ++s) {
+    SlamStateSubmapDescription& description = state.submaps[s].description;
+    for (int k = 0; k < 5; ++k) {
+      description.keypoints_m.emplace_back(0.1 * k + 0.01 * static_cast<double>(s), -0.3 * k);
+      std::array<std::uint8_t, 32> descriptor{};
+      for (std::size_t b = 0; b < descriptor.size(); ++b)
+        descriptor[b] = static_cast<std::uint8_t>(37 * static_cast<std::size_t>(k) + 11 * b + s);
+      description.descriptors.push_back(descriptor);
+    }
+    description.bow = {{3, 0.25}, {17, 0.5 / 3.0}, {40, 1.0 - 0.25 - 0.5 / 3.0}};
+  }
+  return state;
+}
+
 const std::string& EncodedState(FrontEndKind kind) {
-  static const std::string wsdf = EncodeSlamState(testing::MakeSyntheticSlamState(FrontEndKind::kWsdfLm));
-  static const std::string hector = EncodeSlamState(testing::MakeSyntheticSlamState(FrontEndKind::kHectorGn));
+  static const std::string wsdf = EncodeSlamState(DescribedState(FrontEndKind::kWsdfLm));
+  static const std::string hector = EncodeSlamState(DescribedState(FrontEndKind::kHectorGn));
   return kind == FrontEndKind::kWsdfLm ? wsdf : hector;
 }
 
@@ -43,7 +65,7 @@ TEST_P(SlamStateCodec, LoadThenSaveGivesTheSameBytes) {
 }
 
 TEST_P(SlamStateCodec, LoadedStateHasTheMapAndTheGraph) {
-  const SlamState original = testing::MakeSyntheticSlamState(GetParam());
+  const SlamState original = DescribedState(GetParam());
   SlamState loaded;
   std::string error;
   ASSERT_TRUE(DecodeSlamState(EncodeSlamState(original), FrontEndOptions{}, &loaded, &error)) << error;
@@ -57,6 +79,20 @@ TEST_P(SlamStateCodec, LoadedStateHasTheMapAndTheGraph) {
     EXPECT_EQ(loaded.submaps[i].T_global_submap.x(), original.submaps[i].T_global_submap.x());
     EXPECT_EQ(loaded.submaps[i].submap->grid().Probability(Eigen::Vector2i(10, 3)),
               original.submaps[i].submap->grid().Probability(Eigen::Vector2i(10, 3)));
+  }
+  // The submaps' descriptions for relocalisation, exactly.
+  EXPECT_EQ(loaded.vocabulary_id, original.vocabulary_id);
+  EXPECT_EQ(loaded.features_id, original.features_id);
+  for (std::size_t i = 0; i < loaded.submaps.size(); ++i) {
+    const SlamStateSubmapDescription& a = original.submaps[i].description;
+    const SlamStateSubmapDescription& b = loaded.submaps[i].description;
+    EXPECT_EQ(b.keypoints_m, a.keypoints_m);
+    EXPECT_EQ(b.descriptors, a.descriptors);
+    ASSERT_EQ(b.bow.size(), a.bow.size());
+    for (std::size_t w = 0; w < a.bow.size(); ++w) {
+      EXPECT_EQ(b.bow[w].word_id, a.bow[w].word_id);
+      EXPECT_EQ(b.bow[w].weight, a.bow[w].weight);
+    }
   }
   ASSERT_EQ(loaded.nodes.size(), original.nodes.size());
   EXPECT_EQ(loaded.nodes.back().stamp, original.nodes.back().stamp);
@@ -150,6 +186,22 @@ TEST(SlamStateCodecErrors, InconsistentStateIsRefused) {
   tampered = message;
   tampered.mutable_map_options()->set_wsdf_resolution_m(0.0);
   EXPECT_EQ(refused(tampered), "invalid state: wsdf resolution out of range");
+  tampered = message;
+  tampered.mutable_submaps(2)->mutable_features()->mutable_descriptors()->pop_back();
+  EXPECT_EQ(refused(tampered),
+            "invalid state: submap features: keypoint and descriptor arrays of different lengths");
+  tampered = message;
+  tampered.mutable_submaps(2)->mutable_features()->set_y_m(1, std::nan(""));
+  EXPECT_EQ(refused(tampered), "invalid state: submap keypoint is not finite");
+  tampered = message;
+  tampered.mutable_submaps(2)->mutable_bow()->set_word_id(1, 3);
+  EXPECT_EQ(refused(tampered), "invalid state: bag-of-words word ids not increasing");
+  tampered = message;
+  tampered.mutable_submaps(2)->mutable_bow()->set_weight(0, -0.5);
+  EXPECT_EQ(refused(tampered), "invalid state: bag-of-words weight is negative or not finite");
+  tampered = message;
+  tampered.mutable_submaps(2)->mutable_bow()->add_word_id(50);
+  EXPECT_EQ(refused(tampered), "invalid state: bag-of-words arrays of different lengths");
 }
 
 TEST(SlamStateCodec, LoadedMapShapeOverridesTheConfiguredOne) {
