@@ -83,6 +83,9 @@ front_end:                       # the same section as config/wsdf.yaml (daemon/
 slam:                            # the same section as config/wsdf.yaml (daemon/slam_config): submaps, the
   scans_per_submap: 120          # pose graph's constraint weights, loop closure's search and budget
 
+localisation:                    # the same section as config/wsdf.yaml (daemon/localisation_config): tracking
+  lost_after_scans: 3            # and relocalisation in localisation mode (state.load_state)
+
 pose_server:                     # daemon/server (docs/PROTOCOL.md)
   unix_socket_path: /run/wsdf-slamd/pose.sock   # systemd RuntimeDirectory=wsdf-slamd
   unix_socket_mode: "0660"

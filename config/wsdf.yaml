@@ -74,7 +74,7 @@ slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; 
     max_optimizer_iterations: 20
     max_optimizer_time_s: 5.0
   loop_closure:
-    search_distance_m: 15.0         # candidates: finished submaps whose origin is this close to the scan
+    search_distance_m: 15.0         # candidates: finished submaps with a node this close to the scan
     every_n_nodes: 3                # search for every n-th node only ...
     max_candidates_per_node: 3      # ... against at most this many candidates, nearest first
     min_node_separation: 120        # submaps whose last scan is fewer nodes back are not loops
@@ -89,3 +89,30 @@ slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; 
     voxel_filter:                   # the points branch and bound scores (the refinement uses all)
       max_length_m: 0.9
       min_num_points: 100
+localisation:                  # localisation-only mode against a saved map (wsdf-offline --localise, wsdf-slamd
+                               # state.load_state; core/localisation; docs/BENCHMARKS.md §12-13)
+  submaps_per_scan: 2          # each scan is matched against the frozen submaps with a node nearest its prediction
+  min_score: 0.5               # a match is good at this mean probability of the scan's cells, 0..1 ...
+  max_correction_m: 1.0        # ... when it moves the prediction no farther than this
+  max_correction_deg: 34.377
+  lost_after_scans: 3          # this many bad scans in a row: lost (relocalisation starts by itself)
+  confirm_scans: 3             # a relocalised pose is trusted once this many following scans match from it
+  use_odometry: true           # predict with the odometry increments (else: the last pose)
+  relocalisation:              # without a vocabulary: branch and bound over the submaps near the last good pose
+    candidates_per_scan: 3     # submaps searched per scan while lost
+    search_distance_m: 25.0    # submaps this close to the last good pose
+    branch_and_bound:          # the search (a whole submap at every rotation when there is no guess)
+      window_x_m: 10.0
+      window_y_m: 10.0
+      window_yaw_deg: 180.0
+      depth: 7
+      min_score: 0.5
+      max_range_m: 15.0
+  appearance:                  # with a vocabulary: bag of words over the whole map, RANSAC, one small search each
+    window_scans: 8            # the query: a local map of the last scans ...
+    min_window_scans: 3        # ... or of the last 3 when those find nothing (a window across a kidnapping)
+    point_spacing_m: 0.25      # the query's verification points, one per square of this size
+    top_k: 16                  # database candidates verified by RANSAC
+    max_verified: 3            # ... of which the best by inliers are searched by branch and bound
+    accept_score: 0.5          # branch-and-bound score to accept a pose
+    ambiguity_margin: 0.03     # two distinct poses scoring within this: "ambiguous, move the robot"

@@ -8,16 +8,6 @@
 namespace wsdf {
 namespace {
 
-void ReadBranchAndBound(YamlFields fields, BranchAndBoundOptions* options) {
-  fields.Read("window_x_m", &options->window_x_m);
-  fields.Read("window_y_m", &options->window_y_m);
-  fields.ReadDegrees("window_yaw_deg", &options->window_yaw_rad);
-  fields.Read("depth", &options->branch_and_bound_depth);
-  fields.Read("min_score", &options->min_score);
-  fields.Read("max_range_m", &options->max_range_m);
-  fields.Finish();
-}
-
 void ReadVoxelFilter(YamlFields fields, AdaptiveVoxelFilterOptions* options) {
   fields.Read("max_length_m", &options->max_length_m);
   int min_points = static_cast<int>(options->min_num_points);
@@ -28,6 +18,16 @@ void ReadVoxelFilter(YamlFields fields, AdaptiveVoxelFilterOptions* options) {
 }
 
 }  // namespace
+
+void ReadBranchAndBoundOptions(YamlFields fields, BranchAndBoundOptions* options) {
+  fields.Read("window_x_m", &options->window_x_m);
+  fields.Read("window_y_m", &options->window_y_m);
+  fields.ReadDegrees("window_yaw_deg", &options->window_yaw_rad);
+  fields.Read("depth", &options->branch_and_bound_depth);
+  fields.Read("min_score", &options->min_score);
+  fields.Read("max_range_m", &options->max_range_m);
+  fields.Finish();
+}
 
 std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptions* options) {
   std::vector<std::string> errors;
@@ -65,7 +65,7 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
   loop.Read("max_candidates_per_node", &b.max_candidates_per_node);
   loop.Read("min_node_separation", &b.min_loop_node_separation);
   loop.Read("max_refinement_correction_m", &b.max_refinement_correction_m);
-  ReadBranchAndBound(loop.Child("branch_and_bound"), &b.loop_closure);
+  ReadBranchAndBoundOptions(loop.Child("branch_and_bound"), &b.loop_closure);
   ReadVoxelFilter(loop.Child("voxel_filter"), &b.loop_closure_voxel_filter);
   loop.Finish();
   fields.Finish();
@@ -77,16 +77,19 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
 
 std::vector<std::string> LoadSlamOptionsFile(const std::string& path,
                                              const std::vector<std::string>& known_sections,
-                                             SlamSystemOptions* options) {
+                                             SlamSystemOptions* options, LocalisationConfig* localisation) {
   std::vector<std::string> sections = known_sections;
   sections.push_back("front_end");
   sections.push_back("slam");
+  if (localisation != nullptr) sections.push_back("localisation");
   YAML::Node root;
   std::vector<std::string> errors = LoadConfigFile(path, sections, &root);
   if (!errors.empty()) return errors;
   const bool map = root.IsMap();
   errors = ReadFrontEndOptions(map ? root["front_end"] : YAML::Node(), &options->front_end);
   if (errors.empty()) errors = ReadSlamOptions(map ? root["slam"] : YAML::Node(), options);
+  if (errors.empty() && localisation != nullptr)
+    errors = ReadLocalisationOptions(map ? root["localisation"] : YAML::Node(), localisation);
   for (std::string& error : errors) error = path + ": " + error;
   return errors;
 }

@@ -8,6 +8,7 @@
 #include "core/slam/slam_system.h"
 #include "daemon/config/can_config.h"
 #include "daemon/live_view/live_view_options.h"
+#include "daemon/localisation_config.h"
 #include "daemon/runtime/sensor_to_scan_options.h"
 #include "daemon/server/pose_server_options.h"
 #include "drivers/robosense/robosense_driver.h"
@@ -104,6 +105,8 @@ struct DaemonConfig {
   FrontEndOptions front_end;
   /// The `slam` section: submaps and the back-end (its `front_end` member is unused: the section above).
   SlamSystemOptions slam;
+  /// The `localisation` section: tracking and relocalisation in localisation mode (`state.load_state`).
+  LocalisationConfig localisation;
   daemon::PoseServerOptions pose_server;
   daemon::LiveViewOptions live_view;
   RuntimeConfig runtime;

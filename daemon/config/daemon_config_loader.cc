@@ -252,12 +252,15 @@ std::optional<DaemonConfig> ParseDaemonConfig(std::string_view yaml_text,
   ReadRuntime(top.Child("runtime"), &config.runtime);
   YamlFields front_end = top.Child("front_end");  // Marks the key as known; read by its own reader below.
   YamlFields slam = top.Child("slam");
+  YamlFields localisation = top.Child("localisation");
   YamlFields pose_server = top.Child("pose_server");
   YamlFields live_view = top.Child("live_view");
   top.Finish();
   if (root.IsMap()) {
     for (std::string& e : ReadFrontEndOptions(root["front_end"], &config.front_end)) errors->push_back(e);
     for (std::string& e : ReadSlamOptions(root["slam"], &config.slam)) errors->push_back(e);
+    for (std::string& e : ReadLocalisationOptions(root["localisation"], &config.localisation))
+      errors->push_back(e);
     for (std::string& e :
          daemon::LoadPoseServerOptions(root["pose_server"], "pose_server", &config.pose_server))
       errors->push_back(e);

@@ -8,28 +8,32 @@
 namespace wsdf::runtime {
 namespace {
 
-std::unique_ptr<Localiser> MakeLocaliser(const SlamState& map, const LocaliserOptions& options,
+std::unique_ptr<Localiser> MakeLocaliser(const SlamState& map, const LocalisationConfig& options,
                                          std::shared_ptr<const Vocabulary> vocabulary,
                                          BowRelocalisationCandidateSource** bow) {
   std::unique_ptr<RelocalisationCandidateSource> candidates;
   if (vocabulary) {
-    auto source = std::make_unique<BowRelocalisationCandidateSource>(map, std::move(vocabulary),
-                                                                     BowRelocalisationOptions{});
+    auto source =
+        std::make_unique<BowRelocalisationCandidateSource>(map, std::move(vocabulary), options.appearance);
     *bow = source.get();
     candidates = std::move(source);
   }
-  return std::make_unique<Localiser>(map, options, std::move(candidates));
+  return std::make_unique<Localiser>(map, options.localiser, std::move(candidates));
 }
 
 }  // namespace
 
 std::unique_ptr<LocalisationMode> LocalisationMode::Load(const std::filesystem::path& file,
                                                          const FrontEndOptions& configured,
-                                                         const LocaliserOptions& options,
+                                                         const LocalisationConfig& options,
                                                          const std::filesystem::path& vocabulary_file,
                                                          std::string* error) {
-  if (const std::string invalid = options.Validate(); !invalid.empty()) {
+  if (const std::string invalid = options.localiser.Validate(); !invalid.empty()) {
     *error = "localiser options: " + invalid;
+    return nullptr;
+  }
+  if (const std::string invalid = options.appearance.Validate(); !invalid.empty()) {
+    *error = "relocalisation by appearance options: " + invalid;
     return nullptr;
   }
   std::shared_ptr<const Vocabulary> vocabulary;
@@ -46,7 +50,7 @@ std::unique_ptr<LocalisationMode> LocalisationMode::Load(const std::filesystem::
   return std::make_unique<LocalisationMode>(std::move(map), options, std::move(vocabulary));
 }
 
-LocalisationMode::LocalisationMode(SlamState map, const LocaliserOptions& options,
+LocalisationMode::LocalisationMode(SlamState map, const LocalisationConfig& options,
                                    std::shared_ptr<const Vocabulary> vocabulary)
     : map_(std::move(map)), options_(options) {
   localiser_ = MakeLocaliser(map_, options_, std::move(vocabulary), &bow_);

@@ -16,6 +16,7 @@
 #include "core/localisation/localiser.h"
 #include "core/relocalisation/vocabulary.h"
 #include "core/slam/slam_state.h"
+#include "daemon/localisation_config.h"
 #include "daemon/server/pose_message.h"
 
 namespace wsdf::runtime {
@@ -43,10 +44,10 @@ class LocalisationMode {
   /// and bound over the submaps. nullptr with `*error` (which file, what is wrong) on failure.
   static std::unique_ptr<LocalisationMode> Load(const std::filesystem::path& file,
                                                 const FrontEndOptions& configured,
-                                                const LocaliserOptions& options,
+                                                const LocalisationConfig& options,
                                                 const std::filesystem::path& vocabulary, std::string* error);
 
-  LocalisationMode(SlamState map, const LocaliserOptions& options,
+  LocalisationMode(SlamState map, const LocalisationConfig& options,
                    std::shared_ptr<const Vocabulary> vocabulary = nullptr);
 
   /// Front-end thread: localises one scan.
@@ -68,7 +69,7 @@ class LocalisationMode {
   daemon::TrackingState StateFor(const LocalisationResult& result);
 
   const SlamState map_;
-  const LocaliserOptions options_;
+  const LocalisationConfig options_;
   // Owned by localiser_ (kept by Forget()); null without a vocabulary. Its database_build_ms() is fixed at
   // construction, so any thread may read it.
   BowRelocalisationCandidateSource* bow_ = nullptr;

@@ -80,7 +80,7 @@ std::string Pipeline::LoadState() {
   const std::filesystem::path file =
       config_.state.directory / StateConfig::StateFileName(config_.state.load_state);
   std::string error;
-  localisation_ = LocalisationMode::Load(file, config_.front_end, LocaliserOptions{},
+  localisation_ = LocalisationMode::Load(file, config_.front_end, config_.localisation,
                                          config_.state.relocalisation_vocabulary, &error);
   if (!localisation_) return "state.load_state: " + error;
   logger_->info("localisation mode: {} loaded ({} submaps, {} nodes); the map is never written; {}",

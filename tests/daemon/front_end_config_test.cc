@@ -18,7 +18,8 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   options.kind = FrontEndKind::kHectorGn;  // the file must set it back
   options.wsdf_lm.map.resolution_m = 0.5;
   options.rotation_hypotheses_rad = {1.0};
-  const auto errors = LoadFrontEndOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {"slam"}, &options);
+  const auto errors =
+      LoadFrontEndOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {"slam", "localisation"}, &options);
   ASSERT_THAT(errors, IsEmpty());
   const FrontEndOptions defaults;
   EXPECT_EQ(options.kind, defaults.kind);

@@ -22,7 +22,8 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   options.back_end.odometry_sigma_rad_per_m = 1.0;
   options.back_end.loop_closure_loss = LoopClosureLoss::kCauchy;
   options.back_end.loop_closure_max_residual_sigmas = 3.0;
-  const auto errors = LoadSlamOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &options);
+  LocalisationConfig localisation;  // its defaults: localisation_config_test
+  const auto errors = LoadSlamOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &options, &localisation);
   ASSERT_THAT(errors, IsEmpty());
   const SlamSystemOptions d;
   const SlamBackEndOptions& b = options.back_end;

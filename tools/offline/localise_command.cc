@@ -57,9 +57,9 @@ void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* 
 }
 
 int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& log,
-                       const FrontEndOptions& configured, std::size_t max_scans,
-                       const std::string& trajectory_path, const std::string& summary_json,
-                       OutputSet* outputs) {
+                       const FrontEndOptions& configured, const LocalisationConfig& localisation,
+                       std::size_t max_scans, const std::string& trajectory_path,
+                       const std::string& summary_json, OutputSet* outputs) {
   const auto load_start = std::chrono::steady_clock::now();
   SlamState map;
   std::string error;
@@ -98,15 +98,14 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
       return 2;
     }
     database_words = vocabulary->num_words();
-    auto bow =
-        std::make_unique<BowRelocalisationCandidateSource>(map, vocabulary, BowRelocalisationOptions{});
+    auto bow = std::make_unique<BowRelocalisationCandidateSource>(map, vocabulary, localisation.appearance);
     database_build_ms = bow->database_build_ms();
     submaps_from_map = bow->submaps_from_map();
     if (!bow->why_described().empty())
       std::printf("relocalisation    submaps described afresh: %s\n", bow->why_described().c_str());
     candidates = std::move(bow);
   }
-  LocalisationOfflineRunner runner(map, LocaliserOptions{}, std::move(candidates));
+  LocalisationOfflineRunner runner(map, localisation.localiser, std::move(candidates));
   runner.Run(log, request);
 
   const std::uintmax_t state_bytes = std::filesystem::file_size(command.load_state);

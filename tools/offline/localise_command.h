@@ -8,6 +8,7 @@
 
 #include "core/front_end/front_end.h"
 #include "daemon/files/output_set.h"
+#include "daemon/localisation_config.h"
 #include "drivers/carmen/carmen_log_reader.h"
 
 namespace wsdf {
@@ -30,11 +31,12 @@ struct LocaliseCommand {
 /// --repeat and --relocalise-vocabulary to wsdf-offline's command line (--localise excludes --slam).
 void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* command);
 
-/// Loads the state file, localises the log against it (LocalisationOfflineRunner), stages the trajectory
-/// (TUM) and the summary JSON in `outputs`, commits them and prints the summary. Returns the exit status.
+/// Loads the state file, localises the log against it (LocalisationOfflineRunner with the `localisation`
+/// options), stages the trajectory (TUM) and the summary JSON in `outputs`, commits them and prints the
+/// summary. Returns the exit status.
 int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& log,
-                       const FrontEndOptions& configured, std::size_t max_scans,
-                       const std::string& trajectory_path, const std::string& summary_json,
-                       OutputSet* outputs);
+                       const FrontEndOptions& configured, const LocalisationConfig& localisation,
+                       std::size_t max_scans, const std::string& trajectory_path,
+                       const std::string& summary_json, OutputSet* outputs);
 
 }  // namespace wsdf

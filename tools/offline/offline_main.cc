@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
   app.add_option("--config", config_path,
-                 "YAML configuration (front_end and slam sections, config/wsdf.yaml)")
+                 "YAML configuration (front_end, slam and localisation sections, config/wsdf.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--trajectory", trajectory_path, "output trajectory, TUM format")->required();
   app.add_option("--map", map_prefix,
@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  wsdf::SlamSystemOptions slam_options;  // its front_end: the options of both modes
+  wsdf::SlamSystemOptions slam_options;   // its front_end: the options of both modes
+  wsdf::LocalisationConfig localisation;  // --localise
   std::optional<wsdf::DaemonConfig> pcap_config;
   if (pcap.enabled()) {
     std::string error;
@@ -176,10 +177,11 @@ int main(int argc, char** argv) {
     // The daemon's front-end and SLAM back-end, unless --config says otherwise.
     slam_options = pcap_config->slam;
     slam_options.front_end = pcap_config->front_end;
+    localisation = pcap_config->localisation;
   }
   wsdf::FrontEndOptions& options = slam_options.front_end;
   if (!config_path.empty()) {
-    const auto errors = wsdf::LoadSlamOptionsFile(config_path, {}, &slam_options);
+    const auto errors = wsdf::LoadSlamOptionsFile(config_path, {}, &slam_options, &localisation);
     for (const std::string& error : errors) std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     if (!errors.empty()) return 2;
   }
@@ -227,8 +229,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (localise.enabled()) {
-    return wsdf::RunLocaliseCommand(localise, log, options, max_scans, trajectory_path, summary_json,
-                                    &outputs);
+    return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,
+                                    summary_json, &outputs);
   }
   const auto on_scan =
       [&, progress = std::make_shared<wsdf::ProgressBar>(stderr, std::min(log.scans.size(), max_scans))](

@@ -1,0 +1,59 @@
+#include "daemon/localisation_config.h"
+
+#include <cstddef>
+
+#include "daemon/slam_config.h"
+#include "daemon/yaml_fields.h"
+
+namespace wsdf {
+namespace {
+
+/// A count read as an int: at least `min`.
+void ReadCount(YamlFields& fields, const std::string& key, int min, std::size_t* value) {
+  int read = static_cast<int>(*value);
+  fields.Read(key, &read);
+  if (read < min) {
+    fields.Error(key, "must be >= " + std::to_string(min));
+    return;
+  }
+  *value = static_cast<std::size_t>(read);
+}
+
+}  // namespace
+
+std::vector<std::string> ReadLocalisationOptions(const YAML::Node& localisation, LocalisationConfig* config) {
+  std::vector<std::string> errors;
+  YamlFields fields(localisation, "localisation", &errors);
+  LocaliserOptions& l = config->localiser;
+  fields.Read("submaps_per_scan", &l.submaps_per_scan);
+  fields.Read("min_score", &l.min_score);
+  fields.Read("max_correction_m", &l.max_correction_m);
+  fields.ReadDegrees("max_correction_deg", &l.max_correction_rad);
+  fields.Read("lost_after_scans", &l.lost_after_scans);
+  fields.Read("confirm_scans", &l.confirm_scans);
+  fields.Read("use_odometry", &l.use_odometry);
+  YamlFields relocalisation = fields.Child("relocalisation");
+  ReadCount(relocalisation, "candidates_per_scan", 1, &l.relocalisation_candidates_per_scan);
+  relocalisation.Read("search_distance_m", &l.relocalisation_search_distance_m);
+  ReadBranchAndBoundOptions(relocalisation.Child("branch_and_bound"), &l.relocalisation);
+  relocalisation.Finish();
+  YamlFields appearance = fields.Child("appearance");
+  BowRelocalisationOptions& a = config->appearance;
+  ReadCount(appearance, "window_scans", 1, &a.window_scans);
+  ReadCount(appearance, "min_window_scans", 1, &a.min_window_scans);
+  appearance.Read("point_spacing_m", &a.point_spacing_m);
+  appearance.Read("top_k", &a.relocaliser.top_k);
+  appearance.Read("max_verified", &a.relocaliser.max_verified);
+  appearance.Read("accept_score", &a.relocaliser.accept_score);
+  appearance.Read("ambiguity_margin", &a.relocaliser.ambiguity_margin);
+  appearance.Finish();
+  fields.Finish();
+  if (errors.empty()) {
+    if (std::string error = l.Validate(); !error.empty()) errors.push_back("localisation: " + error);
+    if (std::string error = a.Validate(); !error.empty())
+      errors.push_back("localisation.appearance: " + error);
+  }
+  return errors;
+}
+
+}  // namespace wsdf
