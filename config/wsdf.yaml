@@ -113,6 +113,6 @@ localisation:                  # localisation-only mode against a saved map (wsd
     min_window_scans: 3        # ... or of the last 3 when those find nothing (a window across a kidnapping)
     point_spacing_m: 0.25      # the query's verification points, one per square of this size
     top_k: 16                  # database candidates verified by RANSAC
-    max_verified: 3            # ... of which the best by inliers are searched by branch and bound
-    accept_score: 0.5          # branch-and-bound score to accept a pose
+    max_verified: 8            # ... of which the best by inliers are searched by branch and bound
+    accept_score: 0.52         # branch-and-bound score to accept a pose
     ambiguity_margin: 0.03     # two distinct poses scoring within this: "ambiguous, move the robot"

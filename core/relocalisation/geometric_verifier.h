@@ -25,8 +25,9 @@ struct GeometricVerificationOptions {
   std::uint32_t seed = 20261215;
   /// A match is an inlier when the transformed query keypoint lies this close to its candidate keypoint.
   double inlier_radius_m = 0.3;
-  /// A hypothesis needs at least this many inliers.
-  int min_inliers = 6;
+  /// A hypothesis needs at least this many inliers (5 rather than 6 since BENCHMARKS §13.1: with 800
+  /// features, more right hypotheses reach branch and bound, which rejects the wrong ones).
+  int min_inliers = 5;
 
   std::string Validate() const;
 };

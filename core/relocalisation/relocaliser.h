@@ -30,7 +30,7 @@ struct RelocaliserOptions {
   /// Off: every top-k candidate is searched over its whole area at every rotation (MatchFullWindow).
   bool geometric_verification = true;
   GeometricVerificationOptions geometry;
-  int max_verified = 3;
+  int max_verified = 8;
   /// ... and so is a candidate with fewer than min_inliers but at least this many and half the best's: a
   /// look-alike of the best place (identical rooms) must be searched, or the ambiguity would go unseen.
   int lookalike_min_inliers = 4;
@@ -45,7 +45,9 @@ struct RelocaliserOptions {
   /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured
   /// (BENCHMARKS §13): on CSAIL right RANSAC hypotheses score 0.31-0.74, wrong ones <= 0.39; but on aces two
   /// wrong corridor matches scored 0.47, hence 0.5 (CSAIL success 61.4 % at 0.5 against 68.4 % at 0.45).
-  double accept_score = 0.5;
+  /// With 800 features and 8 searched candidates (§13.1) the wrong matches that passed scored 0.509-0.535
+  /// (one on intel, 1.07 m / 5.9° off), hence 0.52.
+  double accept_score = 0.52;
   /// Two accepted matches at distinct poses (farther apart than these) whose scores differ by less than the
   /// margin make the result ambiguous: the robot must move; no guess is returned.
   double ambiguity_margin = 0.03;

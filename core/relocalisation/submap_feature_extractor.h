@@ -13,8 +13,9 @@
 namespace wsdf {
 
 struct SubmapFeatureOptions {
-  /// Keypoints wanted per map after the quadtree (ORB-SLAM2's nFeatures).
-  int max_features = 300;
+  /// Keypoints wanted per map after the quadtree (ORB-SLAM2's nFeatures). 800 rather than 300 since
+  /// BENCHMARKS §13.1: more corners of a place are shared by a small query map and a whole submap.
+  int max_features = 800;
   /// FAST is run per image cell of this many pixels (ORB-SLAM2's W = 30), with the initial threshold and,
   /// where a cell yields nothing, the minimum one (ORB-SLAM2's iniThFAST / minThFAST).
   int cell_size_px = 30;

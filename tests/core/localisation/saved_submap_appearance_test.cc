@@ -33,7 +33,7 @@ TEST(SavedSubmapAppearance, DescribesEverySubmapOnceAndNamesTheVocabularyAndTheF
   EXPECT_EQ(state.vocabulary_id, relocaliser.vocabulary_id());
   EXPECT_EQ(state.features_id, relocaliser.features_id());
   EXPECT_EQ(state.vocabulary_id.rfind("wsdfvoc-k8-d3-w", 0), 0u) << state.vocabulary_id;
-  EXPECT_NE(state.features_id.find("max_features=300"), std::string::npos) << state.features_id;
+  EXPECT_NE(state.features_id.find("max_features=800"), std::string::npos) << state.features_id;
   for (const SlamStateSubmap& submap : state.submaps) {
     const SubmapAppearance fresh = relocaliser.Describe(*submap.submap);
     ASSERT_FALSE(fresh.features.descriptors.empty());
