@@ -360,6 +360,7 @@ def scenario_csail(args, work):
               " max pose gap %.3f s, drops %s, latency p50 %.2f ms p99 %.2f ms, mode %s"
               % (scans, len(subscriber.poses), 100 * cpu / wall, subscriber.max_gap_s(), lost,
                  st["latency"]["p50_ms"], st["latency"]["p99_ms"], st["mode"]))
+        print("back-end: %s" % json.dumps(st.get("back_end", {})))
         check(daemon.stop() == 0, "wsdf-slamd did not exit 0 after SIGTERM")
     finally:
         daemon.kill()
