@@ -116,3 +116,5 @@ localisation:                  # localisation-only mode against a saved map (wsd
     max_verified: 8            # ... of which the best by inliers are searched by branch and bound
     accept_score: 0.52         # branch-and-bound score to accept a pose
     ambiguity_margin: 0.03     # two distinct poses scoring within this: "ambiguous, move the robot"
+    whole_submap_candidates: 0 # when nothing is found: this many submaps searched whole at the walls'
+                               # rotations (0.1-0.8 s per query on the localiser's thread; BENCHMARKS §13.2)

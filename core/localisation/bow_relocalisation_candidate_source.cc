@@ -22,6 +22,9 @@ QueryMapOptions MakeQueryOptions(const SlamState& map, double point_spacing_m) {
 RelocaliserOptions BowRelocalisationOptions::DefaultRelocaliserOptions() {
   RelocaliserOptions options;
   options.top_k = 16;  // RANSAC is cheap: look at more candidates than the bag of words ranks well
+  // The whole-submap fallback costs 0.1-0.8 s per query that finds nothing (BENCHMARKS §13.2), on the
+  // localiser's (the front-end's) thread: off unless configured (localisation.appearance).
+  options.whole_submap_candidates = 0;
   return options;
 }
 

@@ -109,6 +109,23 @@ BranchAndBoundResult BranchAndBoundScanMatcher::MatchFullWindow(
              points_sensor, /*exhaustive=*/false);
 }
 
+BranchAndBoundResult BranchAndBoundScanMatcher::MatchFullWindowAtRotations(
+    std::span<const Eigen::Vector2d> points_sensor, std::span<const double> yaws_rad,
+    double window_yaw_rad) const {
+  const double r = geometry_.resolution_m();
+  const Eigen::Vector2d half_extent_m = 0.5 * r * grid_size_cells_.cast<double>();
+  const Eigen::Vector2d center_m = grid_origin_cell_.cast<double>() * r + half_extent_m;
+  // One window around the first rotation gives the angular step; the others are the same offsets shifted.
+  Window window = MakeWindow(Pose2D(center_m, 0.0), points_sensor, half_extent_m.x(), half_extent_m.y(),
+                             std::min(window_yaw_rad, std::numbers::pi - 1e-9));
+  const std::vector<double> offsets = window.yaw_offsets_rad;
+  window.yaw_offsets_rad.clear();
+  for (const double yaw : yaws_rad)
+    for (const double offset : offsets) window.yaw_offsets_rad.push_back(yaw + offset);
+  if (window.yaw_offsets_rad.empty()) return {};
+  return Run(window, points_sensor, /*exhaustive=*/false);
+}
+
 BranchAndBoundScanMatcher::Window BranchAndBoundScanMatcher::MakeWindow(
     const Pose2D& center, std::span<const Eigen::Vector2d> points, double window_x_m, double window_y_m,
     double window_yaw_rad) const {

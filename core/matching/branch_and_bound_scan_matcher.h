@@ -63,6 +63,11 @@ class BranchAndBoundScanMatcher {
                              std::span<const Eigen::Vector2d> points_sensor) const;
   /// Searches the whole grid at every rotation (relocalisation: no initial guess).
   BranchAndBoundResult MatchFullWindow(std::span<const Eigen::Vector2d> points_sensor) const;
+  /// Searches the whole grid only at the rotations within ±window_yaw_rad of each of `yaws_rad`
+  /// (relocalisation with rotation candidates, e.g. from the directions of the walls).
+  BranchAndBoundResult MatchFullWindowAtRotations(std::span<const Eigen::Vector2d> points_sensor,
+                                                  std::span<const double> yaws_rad,
+                                                  double window_yaw_rad) const;
   /// Scores every candidate of the same discretised window as Match (a reference for tests and benchmarks).
   BranchAndBoundResult MatchExhaustive(const Pose2D& initial_T_map_sensor,
                                        std::span<const Eigen::Vector2d> points_sensor) const;

@@ -16,6 +16,7 @@ add_library(wsdf_relocalisation STATIC
   relocaliser.cc
   submap_feature_extractor.cc
   vocabulary.cc
+  wall_direction_histogram.cc
 )
 target_link_libraries(wsdf_relocalisation PUBLIC wsdf_core ${OpenCV_LIBS} ZLIB::ZLIB)
 target_include_directories(wsdf_relocalisation SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <numbers>
 #include <utility>
 
 namespace wsdf {
@@ -25,6 +26,16 @@ struct Relocaliser::Entry {
   // database build otherwise); call_once keeps Relocalise const and thread-safe.
   mutable std::once_flag matcher_once;
   mutable std::unique_ptr<BranchAndBoundScanMatcher> matcher;
+
+  mutable std::once_flag histogram_once;
+  mutable WallDirectionHistogram histogram;
+
+  const WallDirectionHistogram& Histogram() const {
+    std::call_once(histogram_once, [this] {
+      histogram = WallDirectionHistogram::FromGrid(ProbabilityGrid::FromOccupancyGrid(submap->grid()));
+    });
+    return histogram;
+  }
 
   const BranchAndBoundScanMatcher& Matcher() const {
     std::call_once(matcher_once, [this] {
@@ -56,6 +67,10 @@ std::string RelocaliserOptions::Validate() const {
   if (!(distinct_translation_m > 0.0) || !(distinct_rotation_rad > 0.0))
     return "distinct_translation_m and distinct_rotation_rad must be > 0";
   if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
+  if (whole_submap_candidates < 0 || whole_submap_rotations < 1 || !(whole_submap_window_rad > 0.0))
+    return "whole_submap_candidates must be >= 0, whole_submap_rotations >= 1, whole_submap_window_rad > 0";
+  if (!(whole_submap_accept_score > 0.0 && whole_submap_accept_score <= 1.0))
+    return "whole_submap_accept_score must be in (0, 1]";
   return {};
 }
 
@@ -126,8 +141,15 @@ void Relocaliser::Verify(const Entry& entry, std::span<const Eigen::Vector2d> po
   const auto start = std::chrono::steady_clock::now();
   candidate->searched = true;
   const BranchAndBoundScanMatcher& matcher = entry.Matcher();
-  const BranchAndBoundResult coarse = full_window ? matcher.MatchFullWindow(points_sensor)
-                                                  : matcher.Match(T_grid_sensor_guess, points_sensor);
+  Refine(entry, points_sensor,
+         full_window ? matcher.MatchFullWindow(points_sensor)
+                     : matcher.Match(T_grid_sensor_guess, points_sensor),
+         candidate);
+  candidate->verify_ms += MsSince(start);
+}
+
+void Relocaliser::Refine(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor,
+                         const BranchAndBoundResult& coarse, VerifiedCandidate* candidate) const {
   candidate->found = coarse.found;
   candidate->match_score = coarse.score;
   Pose2D T_grid_sensor = coarse.T_map_sensor;
@@ -138,7 +160,43 @@ void Relocaliser::Verify(const Entry& entry, std::span<const Eigen::Vector2d> po
       T_grid_sensor = refined.T_map_sensor;
   }
   candidate->T_global_sensor = entry.T_global_grid * T_grid_sensor;
-  candidate->verify_ms += MsSince(start);
+}
+
+void Relocaliser::SearchWholeSubmaps(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
+                                     std::span<const Eigen::Vector2d> points_sensor,
+                                     const std::vector<const Entry*>& entries,
+                                     RelocalisationResult* result) const {
+  const auto start = std::chrono::steady_clock::now();
+  RelocalisationDiagnostics& diagnostics = result->diagnostics;
+  const WallDirectionHistogram query = WallDirectionHistogram::FromGrid(query_map);
+  const std::size_t count =
+      std::min(entries.size(), static_cast<std::size_t>(options_.whole_submap_candidates));
+  for (std::size_t i = 0; i < count; ++i) {  // in bag-of-words order
+    const Entry& entry = *entries[i];
+    std::vector<double> yaws_rad;
+    for (const double rotation : query.RotationsOnto(entry.Histogram(), options_.whole_submap_rotations)) {
+      yaws_rad.push_back(rotation + T_local_sensor.yaw());
+      yaws_rad.push_back(rotation + std::numbers::pi + T_local_sensor.yaw());
+    }
+    if (yaws_rad.empty()) continue;
+    const auto search_start = std::chrono::steady_clock::now();
+    VerifiedCandidate found;
+    Refine(
+        entry, points_sensor,
+        entry.Matcher().MatchFullWindowAtRotations(points_sensor, yaws_rad, options_.whole_submap_window_rad),
+        &found);
+    VerifiedCandidate& candidate = diagnostics.candidates[i];
+    candidate.searched = true;
+    candidate.whole_submap = true;
+    candidate.verify_ms += MsSince(search_start);
+    ++diagnostics.whole_submap_searches;
+    if (found.found && (!candidate.found || found.match_score > candidate.match_score)) {
+      candidate.found = true;
+      candidate.match_score = found.match_score;
+      candidate.T_global_sensor = found.T_global_sensor;
+    }
+  }
+  diagnostics.whole_submap_ms = MsSince(start);
 }
 
 void Relocaliser::Decide(RelocalisationResult* result) const {
@@ -162,7 +220,12 @@ void Relocaliser::Decide(RelocalisationResult* result) const {
           ? std::min(1.0, (best->match_score - second) / (4.0 * options_.ambiguity_margin))
           : 1.0;
   result->confidence = std::clamp(best->match_score * separation, 0.0, 1.0);
-  if (best->match_score < options_.accept_score) return;  // not found
+  // A whole-submap search tries far more poses than a hypothesis window, so its best wrong pose scores
+  // higher: it needs more to be accepted.
+  const double needed = best->whole_submap
+                            ? std::max(options_.accept_score, options_.whole_submap_accept_score)
+                            : options_.accept_score;
+  if (best->match_score < needed) return;  // not found
   if (second >= options_.accept_score - options_.ambiguity_margin &&
       best->match_score - second < options_.ambiguity_margin) {
     result->status = RelocalisationStatus::kAmbiguous;
@@ -244,8 +307,14 @@ RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, c
     const std::size_t i = with_hypothesis[k];
     Verify(*entries[i], points_sensor, false, T_grid_sensor_guess[i], &diagnostics.candidates[i]);
   }
-  diagnostics.verify_ms = MsSince(verify_start);
   Decide(&result);
+  if (result.status == RelocalisationStatus::kNotFound && options_.whole_submap_candidates > 0) {
+    SearchWholeSubmaps(query_map, T_local_sensor, points_sensor, entries, &result);
+    result.submap_id = -1;  // decided afresh over every candidate
+    result.score = result.confidence = 0.0;
+    Decide(&result);
+  }
+  diagnostics.verify_ms = MsSince(verify_start);
   diagnostics.total_ms = MsSince(start);
   return result;
 }

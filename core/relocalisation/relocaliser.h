@@ -15,6 +15,7 @@
 #include "core/relocalisation/geometric_verifier.h"
 #include "core/relocalisation/submap_feature_extractor.h"
 #include "core/relocalisation/vocabulary.h"
+#include "core/relocalisation/wall_direction_histogram.h"
 #include "core/submaps/submap.h"
 
 namespace wsdf {
@@ -42,6 +43,17 @@ struct RelocaliserOptions {
   BranchAndBoundOptions verification = DefaultVerificationOptions();
   bool refine = true;
   double max_refinement_correction_m = 0.3;
+  /// When nothing is accepted (and the answer is not ambiguous) — the image features of the query and of
+  /// the right submap may share too few corners — the best `whole_submap_candidates` of the bag of words are
+  /// searched by branch and bound over their whole area, but only at the rotations that the directions of
+  /// the walls propose (WallDirectionHistogram: `whole_submap_rotations` peaks, each also turned by 180°,
+  /// ±whole_submap_window_rad): a tenth of the rotations of a full search. 0: off.
+  int whole_submap_candidates = 3;
+  int whole_submap_rotations = 2;
+  double whole_submap_window_rad = 0.06981317007977318;  // 4°
+  /// A pose found so is accepted only at this score (or accept_score, if higher): on CSAIL the right ones
+  /// scored 0.54-0.73, and a wrong intel one 0.521 (BENCHMARKS §13.2).
+  double whole_submap_accept_score = 0.55;
   /// A verified match is accepted at this branch-and-bound score (mean probability) or above. Measured
   /// (BENCHMARKS §13): on CSAIL right RANSAC hypotheses score 0.31-0.74, wrong ones <= 0.39; but on aces two
   /// wrong corridor matches scored 0.47, hence 0.5 (CSAIL success 61.4 % at 0.5 against 68.4 % at 0.45).
@@ -78,6 +90,7 @@ struct VerifiedCandidate {
   bool has_hypothesis = false;         ///< RANSAC reached min_inliers.
   Pose2D T_global_sensor_hypothesis;   ///< RANSAC's pose (meaningful when has_hypothesis).
   bool searched = false;               ///< Branch and bound ran on this candidate.
+  bool whole_submap = false;           ///< ... over the whole submap at the walls' rotations (the fallback).
   bool found = false;                  ///< Branch and bound reached its min_score.
   double match_score = 0.0;            ///< Branch-and-bound score at the pose.
   Pose2D T_global_sensor;              ///< Refined pose (meaningful when found).
@@ -92,6 +105,8 @@ struct RelocalisationDiagnostics {
   double bow_ms = 0.0;                        ///< Bag of words + database query.
   double ransac_ms = 0.0;                     ///< Descriptor matching + RANSAC of all candidates.
   double verify_ms = 0.0;                     ///< All branch-and-bound searches and refinements.
+  std::size_t whole_submap_searches = 0;      ///< Candidates searched by the fallback ...
+  double whole_submap_ms = 0.0;               ///< ... and its time (included in verify_ms).
   double total_ms = 0.0;
 };
 
@@ -108,9 +123,11 @@ struct RelocalisationResult {
 /// Relocalisation without a prior (the paper's bag-of-words place recognition): each finished submap of the
 /// map is rendered, its ORB features are turned into a tf-idf bag of words and stored in a BowDatabase. A
 /// query — a local map built from the last seconds of scans by a fresh front-end (QueryMapBuilder) — is
-/// looked up; the top-k submaps are verified by full-window branch and bound with the query's points and
-/// refined; the best accepted match wins unless another distinct pose scores within the margin (ambiguous).
-/// Pure computation. AddSubmap is not thread-safe; Relocalise is const.
+/// looked up; the top-k submaps get a RANSAC hypothesis from the query's features, the best by inliers are
+/// searched by branch and bound in a small window around it and refined; when none is accepted, the best
+/// bag-of-words candidates are searched whole at the rotations of the walls' direction histograms. The best
+/// accepted match wins unless another distinct pose scores within the margin (ambiguous).
+/// Pure computation. AddSubmap is not thread-safe; Relocalise is const and thread-safe.
 class Relocaliser {
  public:
   Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const RelocaliserOptions& options);
@@ -151,6 +168,13 @@ class Relocaliser {
   void Verify(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor, bool full_window,
               const Pose2D& T_grid_sensor_guess, VerifiedCandidate* candidate) const;
   void Decide(RelocalisationResult* result) const;
+  /// The fallback when nothing was accepted: whole-submap searches at the walls' rotations.
+  void SearchWholeSubmaps(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
+                          std::span<const Eigen::Vector2d> points_sensor,
+                          const std::vector<const Entry*>& entries, RelocalisationResult* result) const;
+  /// Refines a branch-and-bound pose with the submap's matcher into `candidate`.
+  void Refine(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor,
+              const BranchAndBoundResult& coarse, VerifiedCandidate* candidate) const;
 
   std::shared_ptr<const Vocabulary> vocabulary_;
   RelocaliserOptions options_;

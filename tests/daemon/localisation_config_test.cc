@@ -20,6 +20,7 @@ TEST(LocalisationConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   config.localiser.relocalisation.window_yaw_rad = 0.1;
   config.appearance.window_scans = 20;
   config.appearance.relocaliser.accept_score = 0.7;
+  config.appearance.relocaliser.whole_submap_candidates = 5;
   SlamSystemOptions slam;
   ASSERT_THAT(LoadSlamOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &slam, &config), IsEmpty());
   const LocalisationConfig d;
@@ -47,6 +48,7 @@ TEST(LocalisationConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(a.relocaliser.max_verified, d.appearance.relocaliser.max_verified);
   EXPECT_DOUBLE_EQ(a.relocaliser.accept_score, d.appearance.relocaliser.accept_score);
   EXPECT_DOUBLE_EQ(a.relocaliser.ambiguity_margin, d.appearance.relocaliser.ambiguity_margin);
+  EXPECT_EQ(a.relocaliser.whole_submap_candidates, d.appearance.relocaliser.whole_submap_candidates);
 }
 
 TEST(LocalisationConfig, ReadsOverridesAndAngleUnits) {

@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--window-m", reloc.hypothesis_window_m, "Branch-and-bound window around the hypothesis, m")
       ->capture_default_str();
+  app.add_option("--whole-submap-candidates", reloc.whole_submap_candidates,
+                 "When nothing is accepted: submaps searched whole at the walls' rotations (0: off)")
+      ->capture_default_str();
+  app.add_option("--whole-submap-rotations", reloc.whole_submap_rotations,
+                 "Rotation peaks of the walls' direction histograms tried (each also + 180 deg)")
+      ->capture_default_str();
   app.add_option("--other-logs", other_logs, "Logs whose queries must not relocalise in this map")
       ->check(CLI::ExistingFile);
   app.add_option("--other-every", other_every, "Every n-th scan of the other logs")->capture_default_str();
@@ -225,6 +231,8 @@ int main(int argc, char** argv) {
                              {"extract_ms", o.result.diagnostics.extract_ms},
                              {"verify_ms", o.result.diagnostics.verify_ms},
                              {"ransac_ms", o.result.diagnostics.ransac_ms},
+                             {"whole_submap_searches", o.result.diagnostics.whole_submap_searches},
+                             {"whole_submap_ms", o.result.diagnostics.whole_submap_ms},
                              {"cpu_ms", o.cpu_ms},
                              {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
                              {"query_features", o.result.diagnostics.query_features}};
@@ -236,6 +244,7 @@ int main(int argc, char** argv) {
                              {"inliers", c.inliers},
                              {"hypothesis", c.has_hypothesis},
                              {"searched", c.searched},
+                             {"whole_submap", c.whole_submap},
                              {"score", c.match_score},
                              {"found", c.found},
                              {"ms", c.verify_ms}};

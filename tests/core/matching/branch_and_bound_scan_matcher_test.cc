@@ -165,6 +165,30 @@ TEST(BranchAndBoundScanMatcher, FullWindowRelocalisesWithoutAGuess) {
   }
 }
 
+TEST(BranchAndBoundScanMatcher, FullWindowAtRotationsSearchesOnlyNearThem) {
+  const auto world = testing::SyntheticWorld::Room();
+  const ProbabilityGrid grid = RoomGrid(0.1);
+  BranchAndBoundOptions options;
+  options.branch_and_bound_depth = 6;
+  const BranchAndBoundScanMatcher matcher(grid, options);
+  const Pose2D truth(6.0, -2.0, -1.2);
+  const std::vector<Eigen::Vector2d> points = ScanPoints(world, truth);
+  const BranchAndBoundResult full = matcher.MatchFullWindow(points);
+  // Around the right rotation (and a wrong one): the same pose, from a fraction of the rotations.
+  const std::vector<double> yaws{-1.2 + 0.02, 1.0};
+  const BranchAndBoundResult near = matcher.MatchFullWindowAtRotations(points, yaws, 0.05);
+  ASSERT_TRUE(near.found);
+  EXPECT_LT((near.T_map_sensor.translation() - truth.translation()).norm(), 0.15);
+  EXPECT_LT(std::abs(NormalizeAngle(near.T_map_sensor.yaw() - truth.yaw())), 0.03);
+  EXPECT_LT(4 * near.diagnostics.angles, full.diagnostics.angles);
+  EXPECT_GE(2 * near.diagnostics.linear_bounds_cells.x(), grid.size_cells().x());
+  // Only near a wrong rotation: not the true pose.
+  const std::vector<double> wrong{-1.2 + 1.5};
+  const BranchAndBoundResult off = matcher.MatchFullWindowAtRotations(points, wrong, 0.05);
+  EXPECT_FALSE(off.found && std::abs(NormalizeAngle(off.T_map_sensor.yaw() - truth.yaw())) < 0.1);
+  EXPECT_FALSE(matcher.MatchFullWindowAtRotations(points, std::vector<double>{}, 0.05).found);
+}
+
 TEST(BranchAndBoundScanMatcher, IgnoresPointsBeyondMaxRange) {
   const auto world = testing::SyntheticWorld::Room();
   BranchAndBoundOptions options;

@@ -5,4 +5,5 @@ wsdf_add_gtest(NAME core_relocalisation_tests
     keypoint_quadtree_test.cc
     relocaliser_test.cc
     vocabulary_test.cc
+    wall_direction_histogram_test.cc
   LIBS wsdf_relocalisation)

@@ -96,6 +96,35 @@ TEST(Relocaliser, LookupAndRansacFindTheRightSubmap) {
   EXPECT_GE(most_inliers, 4);
 }
 
+TEST(Relocaliser, WithoutAFeatureHypothesisTheWallsRotationsFindTheRoom) {
+  const int rooms = 4;
+  const testing::SyntheticWorld world = testing::DistinctRooms(rooms, kSpacingM);
+  const TestMap map = BuildMap(world, rooms);
+  RelocaliserOptions options;
+  options.geometry.min_inliers = 100000;  // RANSAC never makes a hypothesis: only the fallback can find it
+  options.whole_submap_candidates = rooms;
+  Relocaliser with_fallback(map.vocabulary, options);
+  options.whole_submap_candidates = 0;
+  Relocaliser without(map.vocabulary, options);
+  for (const auto& submap : map.submaps) {
+    with_fallback.AddSubmap(submap, Pose2D());
+    without.AddSubmap(submap, Pose2D());
+  }
+  const Pose2D start(2 * kSpacingM + 3.0, 2.5, 1.1);
+  const QueryMap query = Query(world, start);
+  const RelocalisationResult none = without.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  EXPECT_EQ(none.status, RelocalisationStatus::kNotFound);
+  EXPECT_EQ(none.diagnostics.whole_submap_searches, 0u);
+  const RelocalisationResult result =
+      with_fallback.Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  ASSERT_EQ(result.status, RelocalisationStatus::kAccepted) << "score " << result.score;
+  EXPECT_EQ(result.submap_id, 2);
+  EXPECT_EQ(result.diagnostics.whole_submap_searches, static_cast<std::size_t>(rooms));
+  const Pose2D error = LastPose(start).inverse() * result.T_global_sensor;
+  EXPECT_LT(error.translation().norm(), 0.1);
+  EXPECT_LT(std::abs(error.yaw()), 2.0 * std::numbers::pi / 180.0);
+}
+
 TEST(Relocaliser, IdenticalPlacesAreAmbiguousNotAGuess) {
   const testing::SyntheticWorld world = testing::IdenticalRooms(2, kSpacingM);
   const TestMap map = BuildMap(world, 2);
