@@ -19,8 +19,9 @@ namespace {
 // "correct" here is within 1 m / 3° (the accuracy against optimised poses is measured by wsdf-reloc-bench
 // --state, BENCHMARKS §13). Measured 2026-12-15 (geometric verification, defaults): 13 of 24 accepted,
 // all 13 within 1 m / 3° (0.02-0.62 m, 0.2-2.0°), none wrong; the same 13 / 0 at the final accept 0.5;
-// 7-12 s in RelWithDebInfo.
-constexpr int kMinCorrect = 11;
+// 7-12 s in RelWithDebInfo. 2026-12-19, the defaults of §13.1-13.2 (800 features, 8 searched, accept 0.52,
+// the whole-submap fallback): 23 of 24 correct, none wrong; 5.6 s in Release.
+constexpr int kMinCorrect = 20;
 constexpr int kMaxWrong = 0;
 constexpr double kCorrectM = 1.0;
 constexpr double kCorrectDeg = 3.0;
