@@ -46,11 +46,11 @@ projection:                      # 3D frame -> planar scan in the base frame (co
     drop_points_without_pose: false  # points without an odometry pose: false = kept as measured
     pose_sample_interval_s: 0.001    # odometry queried at most this often across a sweep
   max_extrapolation_s: 0.05      # odometry extrapolated at most this far past the newest wheel sample
-  odometry_slack_s: 0.0          # 0 = a frame waits for a wheel sample past its last point (scans
-                                 # bit-equal to wsdf-offline's, up to one 100 Hz period of latency); > 0 =
-                                 # projected once the newest sample is this close, the rest extrapolated
-                                 # (0.012: p50 latency 11.8 -> 2.9 ms, accuracy not shown to hold,
-                                 # docs/BENCHMARKS.md 8.7); at most max_extrapolation_s
+  odometry_slack_s: 0.012        # a frame is projected once the newest wheel sample is this close to its
+                                 # last point, the rest extrapolated (1x p99 latency 15.6 -> 6.0 ms against
+                                 # 0, accuracy as good or better, docs/BENCHMARKS.md 8.10); 0 = wait for a
+                                 # sample past the last point (up to one 100 Hz period); at most
+                                 # max_extrapolation_s
   min_binned_points: 100         # sparser frames (the partial first one) are dropped, counted
 
 can:                             # IMU + wheel odometry over SocketCAN

@@ -16,13 +16,14 @@ struct SensorToScanOptions {
   /// wheel sample (CAN messages of the frame's last milliseconds may still be in flight), seconds.
   double max_extrapolation_s = 0.05;
   /// The odometry covers a frame (OdometryCovers) when its newest sample is at most this far before the
-  /// frame's last point; the rest is extrapolated at the newest velocity. 0 (the default) waits for a
-  /// sample at or past the last point: the same scan whatever CAN arrives later (bit-equal to wsdf-offline),
-  /// at up to one odometry period of latency (~9 ms p50 with a 100 Hz wheel message). 0.012 (one period
-  /// plus a margin) projects a frame at once: 1x latency p50 11.8 -> 2.9 ms, but on the whole synthesised
-  /// CSAIL recording and two drifted variants it scored worse on two of the three (docs/BENCHMARKS.md 8.7),
-  /// so it is not the default. Seconds, at most max_extrapolation_s.
-  double odometry_slack_s = 0.0;
+  /// frame's last point; the rest is extrapolated at the newest velocity. 0 waits for a sample at or past
+  /// the last point: the same scan whatever CAN arrives later, at up to one odometry period of latency
+  /// (~9 ms p50 with a 100 Hz wheel message). 0.012 (the default: one period plus a margin) projects a
+  /// frame at once: 1x latency p99 15.6 -> 6.0 ms on an idle machine; with the back-end of
+  /// docs/BENCHMARKS.md 9.2 it scores as well or better on the whole synthesised CSAIL recording and two
+  /// drifted variants (8.10; with the earlier back-end it scored worse on two of three, 8.7). wsdf-offline
+  /// follows the same rule. Seconds, at most max_extrapolation_s.
+  double odometry_slack_s = 0.012;
   /// Frames with fewer points than this in bins are not turned into scans (counted), e.g. the partial
   /// first rotation of a stream or a frame of a LiDAR that lost most packets.
   std::uint64_t min_binned_points = 100;
