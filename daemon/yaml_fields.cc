@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <utility>
 
 namespace wsdf {
@@ -111,12 +112,16 @@ YamlFields YamlFields::Child(const std::string& key) {
 
 void YamlFields::Finish() {
   if (!node_.IsMap()) return;
+  std::set<std::string> seen;
   for (const auto& entry : node_) {
     std::string key;
     if (!Convert(entry.first, &key)) {
       errors_->push_back(path_ + ": a key that is not a string");
       continue;
     }
+    // yaml-cpp keeps both entries of a repeated key and lookups find the first: refuse it rather than
+    // silently ignore the second.
+    if (!seen.insert(key).second) errors_->push_back(KeyPath(key) + ": given more than once");
     if (used_.count(key) == 0) errors_->push_back(KeyPath(key) + ": unknown key");
   }
 }

@@ -60,6 +60,18 @@ TEST(YamlFields, ReportsWrongTypesAndUnknownKeysWithTheirPath) {
                                   "root.child.y: unknown key", "root.typo: unknown key"));
 }
 
+TEST(YamlFields, AKeyGivenTwiceIsAnError) {
+  // yaml-cpp keeps both entries and a lookup finds the first: the second must not be silently ignored.
+  const YAML::Node node = YAML::Load("{priority: 0, other: 1, priority: 50}");
+  std::vector<std::string> errors;
+  YamlFields fields(node, "runtime", &errors);
+  int priority = -1, other = 0;
+  fields.Read("priority", &priority);
+  fields.Read("other", &other);
+  fields.Finish();
+  EXPECT_THAT(errors, ElementsAre("runtime.priority: given more than once"));
+}
+
 TEST(YamlFields, ANonMappingIsAnError) {
   std::vector<std::string> errors;
   YamlFields fields(YAML::Load("[1, 2]"), "root", &errors);

@@ -40,6 +40,18 @@ def free_port(kind=socket.SOCK_DGRAM):
         return s.getsockname()[1]
 
 
+def runtime_section(extra):
+    """The daemon's runtime keys for the tests, with `extra` ("key: value, ...") replacing or adding keys (the
+    config refuses a key given twice)."""
+    keys = {"front_end_priority": "0", "lock_memory": "false", "status_interval_s": "5.0",
+            "back_end_queue_capacity": "4096"}
+    for item in (extra or "").split(","):
+        if ":" in item:
+            key, value = item.split(":", 1)
+            keys[key.strip()] = value.strip()
+    return ", ".join("%s: %s" % kv for kv in keys.items())
+
+
 class Daemon:
     """One wsdf-slamd process with its own config, state directory and sockets."""
 
@@ -76,9 +88,7 @@ class Daemon:
                 # Normal scheduling: the test machine is shared; SCHED_FIFO is the service's business.
                 # A back-end queue for N x replays: loop-closure searches come in bursts (a node up to ~230 ms)
                 # that the default 256 scans (6 s at 4x) did not absorb on the whole log (574 dropped).
-                + "runtime: {front_end_priority: 0, lock_memory: false, status_interval_s: 5.0,"
-                " back_end_queue_capacity: 4096%s}\n" % (", " + getattr(args, "runtime", None)
-                                                  if getattr(args, "runtime", None) else "")
+                + "runtime: {%s}\n" % runtime_section(getattr(args, "runtime", None))
                 + extra
             )
         self.log = open(os.path.join(work, name + ".log"), "w")
