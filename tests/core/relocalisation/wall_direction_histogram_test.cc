@@ -38,7 +38,8 @@ TEST(WallDirectionHistogram, RecoversTheRotationBetweenAQueryMapAndItsSubmap) {
       EXPECT_LT(rotation, std::numbers::pi);
       nearest = std::min(nearest, DistanceModPi(rotation, yaw_rad));
     }
-    EXPECT_LT(nearest, 3.0 * kDeg) << "yaw " << yaw_rad / kDeg << "°: " << rotations[0] / kDeg << " " << (rotations.size() > 1 ? rotations[1] / kDeg : -1.0);
+    EXPECT_LT(nearest, 3.0 * kDeg) << "yaw " << yaw_rad / kDeg << "°: " << rotations[0] / kDeg << " "
+                                   << (rotations.size() > 1 ? rotations[1] / kDeg : -1.0);
   }
 }
 
