@@ -1,26 +1,9 @@
 #include "daemon/localisation_config.h"
 
-#include <cstddef>
-
 #include "daemon/slam_config.h"
 #include "daemon/yaml_fields.h"
 
 namespace wsdf {
-namespace {
-
-/// A count read as an int: at least `min`.
-void ReadCount(YamlFields& fields, const std::string& key, int min, std::size_t* value) {
-  int read = static_cast<int>(*value);
-  fields.Read(key, &read);
-  if (read < min) {
-    fields.Error(key, "must be >= " + std::to_string(min));
-    return;
-  }
-  *value = static_cast<std::size_t>(read);
-}
-
-}  // namespace
-
 std::vector<std::string> ReadLocalisationOptions(const YAML::Node& localisation, LocalisationConfig* config) {
   std::vector<std::string> errors;
   YamlFields fields(localisation, "localisation", &errors);
@@ -33,14 +16,14 @@ std::vector<std::string> ReadLocalisationOptions(const YAML::Node& localisation,
   fields.Read("confirm_scans", &l.confirm_scans);
   fields.Read("use_odometry", &l.use_odometry);
   YamlFields relocalisation = fields.Child("relocalisation");
-  ReadCount(relocalisation, "candidates_per_scan", 1, &l.relocalisation_candidates_per_scan);
+  relocalisation.ReadCount("candidates_per_scan", 1, &l.relocalisation_candidates_per_scan);
   relocalisation.Read("search_distance_m", &l.relocalisation_search_distance_m);
   ReadBranchAndBoundOptions(relocalisation.Child("branch_and_bound"), &l.relocalisation);
   relocalisation.Finish();
   YamlFields appearance = fields.Child("appearance");
   BowRelocalisationOptions& a = config->appearance;
-  ReadCount(appearance, "window_scans", 1, &a.window_scans);
-  ReadCount(appearance, "min_window_scans", 1, &a.min_window_scans);
+  appearance.ReadCount("window_scans", 1, &a.window_scans);
+  appearance.ReadCount("min_window_scans", 1, &a.min_window_scans);
   appearance.Read("point_spacing_m", &a.point_spacing_m);
   appearance.Read("top_k", &a.relocaliser.top_k);
   appearance.Read("max_verified", &a.relocaliser.max_verified);

@@ -10,10 +10,7 @@ namespace {
 
 void ReadVoxelFilter(YamlFields fields, AdaptiveVoxelFilterOptions* options) {
   fields.Read("max_length_m", &options->max_length_m);
-  int min_points = static_cast<int>(options->min_num_points);
-  fields.Read("min_num_points", &min_points);
-  if (min_points < 0) fields.Error("min_num_points", "must be >= 0");
-  options->min_num_points = static_cast<std::size_t>(min_points < 0 ? 0 : min_points);
+  fields.ReadCount("min_num_points", 0, &options->min_num_points);
   fields.Finish();
 }
 

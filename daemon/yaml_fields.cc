@@ -110,6 +110,16 @@ YamlFields YamlFields::Child(const std::string& key) {
   return YamlFields(node.value_or(YAML::Node()), KeyPath(key), errors_);
 }
 
+void YamlFields::ReadCount(const std::string& key, int min, std::size_t* value) {
+  int read = static_cast<int>(*value);
+  Read(key, &read);
+  if (read < min) {
+    Error(key, "must be >= " + std::to_string(min));
+    return;
+  }
+  *value = static_cast<std::size_t>(read);
+}
+
 void YamlFields::Finish() {
   if (!node_.IsMap()) return;
   std::set<std::string> seen;

@@ -26,6 +26,9 @@ class YamlFields {
   void Read(const std::string& key, std::string* value);
   /// A sequence of integers, e.g. `[7, 8]`.
   void Read(const std::string& key, std::vector<int>* values);
+  /// A count (an integer in the file) of at least `min`; below it, an error ("must be >= min") and `*value`
+  /// keeps its default.
+  void ReadCount(const std::string& key, int min, std::size_t* value);
   /// An angle given in degrees in the file, stored in radians.
   void ReadDegrees(const std::string& key, double* value_rad);
   /// A sequence of angles in degrees, e.g. `[10, 20]`, stored in radians.

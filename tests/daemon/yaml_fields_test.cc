@@ -72,6 +72,23 @@ TEST(YamlFields, AKeyGivenTwiceIsAnError) {
   EXPECT_THAT(errors, ElementsAre("runtime.priority: given more than once"));
 }
 
+TEST(YamlFields, ReadsCountsWithAMinimum) {
+  const YAML::Node node = YAML::Load("{scans: 12, zero: 0, below: -1}");
+  std::vector<std::string> errors;
+  YamlFields fields(node, "q", &errors);
+  std::size_t scans = 3, zero = 5, below = 7, absent = 9;
+  fields.ReadCount("scans", 1, &scans);
+  fields.ReadCount("zero", 0, &zero);
+  fields.ReadCount("below", 0, &below);
+  fields.ReadCount("absent", 1, &absent);
+  fields.Finish();
+  EXPECT_EQ(scans, 12u);
+  EXPECT_EQ(zero, 0u);
+  EXPECT_EQ(below, 7u);  // refused: the default stays
+  EXPECT_EQ(absent, 9u);
+  EXPECT_THAT(errors, ElementsAre("q.below: must be >= 0"));
+}
+
 TEST(YamlFields, ANonMappingIsAnError) {
   std::vector<std::string> errors;
   YamlFields fields(YAML::Load("[1, 2]"), "root", &errors);
