@@ -5,7 +5,6 @@
 #include <system_error>
 #include <utility>
 
-#include "core/localisation/bow_relocalisation_candidate_source.h"
 #include "core/localisation/saved_submap_appearance.h"
 #include "core/map/occupancy_grid.h"
 #include "core/matching/scan_to_map_matcher.h"
@@ -219,9 +218,9 @@ SlamState BackEndWorker::ExportState(const Pose2D& T_user_map) const {
   return state;
 }
 
-void BackEndWorker::SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary) {
-  describer_ = std::make_unique<Relocaliser>(std::move(vocabulary),
-                                             BowRelocalisationOptions::DefaultRelocaliserOptions());
+void BackEndWorker::SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary,
+                                             const RelocaliserOptions& options) {
+  describer_ = std::make_unique<Relocaliser>(std::move(vocabulary), options);
 }
 
 void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* reply) {

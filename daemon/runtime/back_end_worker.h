@@ -100,8 +100,10 @@ class BackEndWorker {
   /// With a vocabulary, every saved state also carries each submap's description for relocalisation by
   /// appearance (features and bag of words, core/localisation/saved_submap_appearance.h), made once per
   /// finished submap at its first save, so that localisation mode loads the database instead of describing
-  /// every submap again. Before Start().
-  void SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary);
+  /// every submap again. `options`: localisation mode's (their feature options must match for the load to
+  /// use the descriptions). Before Start().
+  void SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary,
+                                const RelocaliserOptions& options);
   void Start();
   /// Queues a scan from the front-end (never blocks; see BackEndWorkerOptions::queue_capacity).
   void Submit(BackEndScan&& scan) { scans_.Push(std::move(scan)); }

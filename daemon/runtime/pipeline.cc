@@ -100,7 +100,7 @@ std::string Pipeline::Start() {
     if (!vocabulary) return "state.relocalisation_vocabulary: " + error;
     logger_->info("saved states will describe their submaps for relocalisation with {}",
                   config_.state.relocalisation_vocabulary.string());
-    back_end_.SetDescriptionVocabulary(std::move(vocabulary));
+    back_end_.SetDescriptionVocabulary(std::move(vocabulary), config_.localisation.appearance.relocaliser);
   }
   std::optional<robosense::RoboSenseCalibration> calibration;
   if (!config_.lidar.calibration_file.empty()) {

@@ -14,7 +14,6 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/localisation/bow_relocalisation_candidate_source.h"
 #include "core/localisation/saved_submap_appearance.h"
 #include "daemon/files/output_set.h"
 #include "daemon/files/tum_trajectory_file.h"
@@ -250,8 +249,8 @@ int main(int argc, char** argv) {
     runner.Run(log, on_scan);
   std::size_t described = 0;
   if (description_vocabulary) {
-    const wsdf::Relocaliser describer(description_vocabulary,
-                                      wsdf::BowRelocalisationOptions::DefaultRelocaliserOptions());
+    // The options --localise uses, so that its loader takes these descriptions.
+    const wsdf::Relocaliser describer(description_vocabulary, localisation.appearance.relocaliser);
     described = wsdf::DescribeSubmaps(describer, &state);
   }
   const auto& trajectory = slam ? slam_runner.trajectory() : runner.trajectory();
