@@ -2,7 +2,7 @@
 # Black-box test of wsdf-offline's saved state (issue 9): --slam --save-state writes a state file with the
 # other outputs; --load-state --localise tracks the same scans against it without changing the file; a
 # truncated, bit-flipped or other-version file is refused with exit 2, a message that says which, and no
-# output. Usage: offline_state_cli_test.sh WSDF_OFFLINE DATA_DIR
+# output; --state-vocabulary saves the bag-of-words database that --relocalise-vocabulary then loads. Usage: offline_state_cli_test.sh WSDF_OFFLINE DATA_DIR
 set -euo pipefail
 offline=$1
 data=$2
@@ -47,6 +47,27 @@ cp "$tmp/map.wsdfstate" "$tmp/v2.wsdfstate"
 printf '\x02' | dd of="$tmp/v2.wsdfstate" bs=1 seek=8 conv=notrunc status=none
 expect 2 "v2\.wsdfstate: unsupported format version 2" "$offline" "$log" --load-state "$tmp/v2.wsdfstate" \
   --localise --trajectory "$tmp/run/x.tum"
+nothing_in "$tmp/run"
+
+# --state-vocabulary: the submaps' descriptions go into the state and a localisation with the same
+# vocabulary takes them; a file that is not a vocabulary is refused before the run, with nothing written.
+vocabulary=$data/../../config/vocabulary/wsdf-orb-k10d3.voc
+"$offline" "$log" --slam --max-scans 200 --trajectory "$tmp/slamd.tum" --map "$tmp/md" \
+  --save-state "$tmp/described.wsdfstate" --state-vocabulary "$vocabulary" >"$tmp/out.txt"
+grep -qE "saved state .* submaps described with wsdfvoc-k10-d3-w1000-crc32-" "$tmp/out.txt" ||
+  fail "no described submaps: $(cat "$tmp/out.txt")"
+"$offline" "$log" --load-state "$tmp/described.wsdfstate" --localise --initial-pose-from-map --max-scans 20 \
+  --relocalise-vocabulary "$vocabulary" --trajectory "$tmp/locd.tum" --summary-json "$tmp/locd.json" >/dev/null
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); n=d['relocalisation']['submaps_described_in_map']
+sys.exit(0 if n == d['state']['submaps'] and n > 0 else 1)" "$tmp/locd.json" ||
+  fail "the saved descriptions were not used: $(cat "$tmp/locd.json")"
+printf 'not a vocabulary\n' >"$tmp/garbage.voc"
+expect 2 "--state-vocabulary: .*garbage\\.voc: not a wsdf vocabulary" "$offline" "$log" --slam --max-scans 20 \
+  --trajectory "$tmp/run/x.tum" --map "$tmp/run/m" --save-state "$tmp/run/s.wsdfstate" \
+  --state-vocabulary "$tmp/garbage.voc"
+nothing_in "$tmp/run"
+expect 107 "--state-vocabulary requires --save-state" "$offline" "$log" --slam --trajectory "$tmp/run/x.tum" \
+  --map "$tmp/run/m" --state-vocabulary "$vocabulary"
 nothing_in "$tmp/run"
 
 # --localise writes no map, and --save-state needs --slam.
