@@ -114,6 +114,7 @@ runtime:
   back_end_queue_capacity: 4096  # scans to the back-end; full: oldest dropped (counted)
   back_end_nice: 10              # nice value of the back-end thread, 0..19 (0 = as the process): its loop
                                  # closures yield the CPU to the front-end under contention (latency)
+  back_end_threads: 2            # threads for the back-end's loop-closure searches (its own included; 1 = it alone)
   front_end_priority: 50         # SCHED_FIFO priority of the front-end thread, 1..99; 0 = normal
   lock_memory: true              # mlockall when permitted (LimitMEMLOCK=infinity)
   status_interval_s: 60.0        # a status line in the log this often

@@ -1,9 +1,11 @@
 #include "core/back_end/pose_graph_2d.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <numeric>
 #include <utility>
 
 #include <ceres/ceres.h>
@@ -154,10 +156,18 @@ PoseGraphSummary PoseGraph2D::Optimize() {
     loop_loss = std::make_unique<ceres::CauchyLoss>(scale);
   }
 
-  // Blocks are added in id order, residuals in insertion order: the same graph gives the same problem.
+  // Blocks are added in id order, residuals by the scan they constrain and, per scan, in insertion order: the
+  // same graph gives the same problem (Ceres' sums depend on the order), also when a caller adds a scan's
+  // loop closures after later scans' constraints (SlamBackEnd's batched searches).
   for (std::array<double, 3>& pose : submaps_) problem.AddParameterBlock(pose.data(), 3, &manifold);
   for (std::array<double, 3>& pose : scans_) problem.AddParameterBlock(pose.data(), 3, &manifold);
-  for (const PoseGraphConstraint& c : constraints_) {
+  std::vector<std::size_t> order(constraints_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [this](std::size_t a, std::size_t b) {
+    return constraints_[a].to_scan.value < constraints_[b].to_scan.value;
+  });
+  for (const std::size_t index : order) {
+    const PoseGraphConstraint& c = constraints_[index];
     if (!c.enabled) continue;
     double* from = c.kind == ConstraintKind::kOdometry
                        ? scans_[static_cast<std::size_t>(c.from_scan.value)].data()

@@ -33,8 +33,11 @@ struct BranchAndBoundScanMatcher::Search {
   std::vector<std::vector<Eigen::Vector2i>> cells;  // per angle, per point
   BranchAndBoundDiagnostics* diagnostics = nullptr;
 
-  std::int64_t Score(int depth, int angle, int dx, int dy) const {
-    const std::int64_t sum = stack->SumValues(depth, cells[static_cast<std::size_t>(angle)], {dx, dy});
+  // The candidate's sum, or (when that cannot exceed `prune_at`) a bound ≤ prune_at: either way a candidate
+  // is descended exactly when its sum exceeds the best score, so the search is the same as with full sums.
+  std::int64_t Score(int depth, int angle, int dx, int dy, std::int64_t prune_at = -1) const {
+    const std::int64_t sum =
+        stack->SumValues(depth, cells[static_cast<std::size_t>(angle)], {dx, dy}, prune_at);
     ++diagnostics->nodes_visited;
     if (depth == 0) ++diagnostics->leaves_scored;
     return sum;
@@ -66,7 +69,8 @@ struct BranchAndBoundScanMatcher::Search {
         for (int ox = 0; ox <= step; ox += step) {
           const int dx = candidate.dx + ox, dy = candidate.dy + oy;
           if (dx > bounds.x() || dy > bounds.y()) continue;
-          children.push_back({candidate.angle, dx, dy, Score(child_depth, candidate.angle, dx, dy)});
+          children.push_back(
+              {candidate.angle, dx, dy, Score(child_depth, candidate.angle, dx, dy, best->score)});
         }
       }
       SortBestFirst(&children);
@@ -209,7 +213,7 @@ BranchAndBoundResult BranchAndBoundScanMatcher::Run(const Window& window,
     for (int a = 0; a < angles; ++a) {
       for (int dy = -b.y(); dy <= b.y(); dy += step) {
         for (int dx = -b.x(); dx <= b.x(); dx += step)
-          top.push_back({a, dx, dy, search.Score(depth, a, dx, dy)});
+          top.push_back({a, dx, dy, search.Score(depth, a, dx, dy, threshold)});
       }
     }
     Search::SortBestFirst(&top);

@@ -31,8 +31,13 @@ class PrecomputationGridStack {
     return d.values[static_cast<std::size_t>(local.y() * d.size_cells.x() + local.x())];
   }
   /// Σ Value(depth, cell + offset) over `cells`: the score of one branch-and-bound candidate (the hot loop).
-  std::int64_t SumValues(int depth, std::span<const Eigen::Vector2i> cells,
-                         const Eigen::Vector2i& offset) const;
+  /// With `prune_at` given, the sum stops as soon as it cannot exceed `prune_at` any more (the part summed
+  /// plus max_value(depth) for each cell left is ≤ prune_at) and returns that bound instead: a value
+  /// ≤ prune_at, ≥ the full sum. Any result > prune_at is the exact sum.
+  std::int64_t SumValues(int depth, std::span<const Eigen::Vector2i> cells, const Eigen::Vector2i& offset,
+                         std::int64_t prune_at = -1) const;
+  /// The largest value at `depth`.
+  std::uint8_t max_value(int depth) const { return depths_[static_cast<std::size_t>(depth)].max_value; }
   std::size_t MemoryBytes() const;
 
  private:
@@ -40,6 +45,7 @@ class PrecomputationGridStack {
     Eigen::Vector2i origin_cell;
     Eigen::Vector2i size_cells;
     std::vector<std::uint8_t> values;
+    std::uint8_t max_value = 0;
   };
   std::vector<Depth> depths_;
 };

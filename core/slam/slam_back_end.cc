@@ -65,25 +65,31 @@ std::size_t SlamBackEnd::ProcessQueue() {
   for (SlamNode& node : queue) {
     AddToGraph(std::move(node));
     const std::size_t index = nodes_.size() - 1;
-    if (index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0) {
-      if (search_enabled_) {
-        SearchLoopClosures(index);
-      } else {
-        ++stats_.searches_skipped;
-      }
+    const bool due = index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0;
+    if (due && search_enabled_) {
+      pending_searches_.push_back(index);  // its points are released once the batch has run
+    } else {
+      if (due) ++stats_.searches_skipped;
+      ReleasePoints(index);
     }
-    if (options_.release_node_points) {
-      std::vector<Eigen::Vector2d>().swap(nodes_[index].points_sensor);
-      std::vector<Eigen::Vector2d>().swap(nodes_[index].coarse_points_sensor);
+    if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) {
+      RunPendingSearches();
+      Optimize();
     }
-    if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) Optimize();
   }
+  RunPendingSearches();
   return queue.size();
 }
 
 void SlamBackEnd::Finish() {
   ProcessQueue();
   if (nodes_since_optimization_ > 0 || stats_.optimizations == 0) Optimize();
+}
+
+void SlamBackEnd::ReleasePoints(std::size_t node_index) {
+  if (!options_.release_node_points) return;
+  std::vector<Eigen::Vector2d>().swap(nodes_[node_index].points_sensor);
+  std::vector<Eigen::Vector2d>().swap(nodes_[node_index].coarse_points_sensor);
 }
 
 Pose2D SlamBackEnd::NodePose(std::size_t i) const { return graph_->ScanPose(ScanNode(nodes_[i].id)); }
@@ -149,12 +155,15 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   }
 }
 
-void SlamBackEnd::SearchLoopClosures(std::size_t node_index) {
+void SlamBackEnd::FindLoopClosureCandidates(std::size_t node_index,
+                                            std::vector<LoopClosureSearch>* searches) {
   const Pose2D T_global_base = graph_->ScanPose(ScanNode(nodes_[node_index].id));
   std::vector<std::pair<double, std::size_t>> candidates;  // (distance, index into finished_)
   for (std::size_t i = 0; i < finished_.size(); ++i) {
+    // The node is in that submap, or close after it: not a loop. (A submap finished after the node was
+    // added always lands here, so the candidates do not depend on when the batch runs.)
     if (finished_[i].last_node + static_cast<std::size_t>(options_.min_loop_node_separation) > node_index)
-      continue;  // the node is in that submap, or close after it: not a loop
+      continue;
     double distance_m = std::numeric_limits<double>::infinity();
     for (const std::size_t n : finished_[i].nodes) {
       const Eigen::Vector2d offset = NodePose(n).translation() - T_global_base.translation();
@@ -168,35 +177,49 @@ void SlamBackEnd::SearchLoopClosures(std::size_t node_index) {
     stats_.candidates_skipped += candidates.size() - budget;
     candidates.resize(budget);
   }
-  for (const auto& [distance_m, i] : candidates) {
-    ++stats_.loop_closures_tried;
-    if (TryLoopClosure(node_index, finished_[i]))
-      ++stats_.loop_closures_accepted;
-    else
-      ++stats_.loop_closures_rejected;
-  }
+  for (const auto& candidate : candidates) searches->push_back({node_index, candidate.second, std::nullopt});
 }
 
-bool SlamBackEnd::TryLoopClosure(std::size_t node_index, const FinishedSubmap& candidate) {
+void SlamBackEnd::RunPendingSearches() {
+  if (pending_searches_.empty()) return;
+  std::vector<LoopClosureSearch> searches;
+  for (const std::size_t node_index : pending_searches_) FindLoopClosureCandidates(node_index, &searches);
+  parallel_for_(searches.size(), [this, &searches](std::size_t i) {
+    LoopClosureSearch& search = searches[i];
+    search.T_submap_base = MatchLoopClosure(search.node_index, finished_[search.finished_index]);
+  });
+  for (const LoopClosureSearch& search : searches) {
+    ++stats_.loop_closures_tried;
+    if (!search.T_submap_base.has_value()) {
+      ++stats_.loop_closures_rejected;
+      continue;
+    }
+    ++stats_.loop_closures_accepted;
+    const Submap& submap = *finished_[search.finished_index].submap;
+    graph_->AddSubmapConstraint(
+        ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap.id())]),
+        ScanNode(nodes_[search.node_index].id), *search.T_submap_base,
+        SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
+                                  options_.loop_closure_sigma_rad));
+  }
+  for (const std::size_t node_index : pending_searches_) ReleasePoints(node_index);
+  pending_searches_.clear();
+}
+
+std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index,
+                                                    const FinishedSubmap& candidate) const {
   const Node& node = nodes_[node_index];
   const Submap& submap = *candidate.submap;
   const Pose2D T_global_sensor = graph_->ScanPose(ScanNode(node.id)) * node.T_base_sensor;
   const Pose2D initial_T_grid_sensor = T_global_grid(submap).inverse() * T_global_sensor;
   const BranchAndBoundResult coarse =
       candidate.matcher->Match(initial_T_grid_sensor, node.coarse_points_sensor);
-  if (!coarse.found) return false;
+  if (!coarse.found) return std::nullopt;
   const ScanMatchResult refined = submap.matcher().Match(node.points_sensor, coarse.T_map_sensor);
-  if (!refined.usable()) return false;
+  if (!refined.usable()) return std::nullopt;
   const Pose2D correction = coarse.T_map_sensor.inverse() * refined.T_map_sensor;
-  if (correction.translation().norm() > options_.max_refinement_correction_m) return false;
-  const Pose2D T_submap_base =
-      submap.T_local_submap().inverse() * refined.T_map_sensor * node.T_base_sensor.inverse();
-  graph_->AddSubmapConstraint(
-      ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap.id())]),
-      ScanNode(node.id), T_submap_base,
-      SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
-                                options_.loop_closure_sigma_rad));
-  return true;
+  if (correction.translation().norm() > options_.max_refinement_correction_m) return std::nullopt;
+  return submap.T_local_submap().inverse() * refined.T_map_sensor * node.T_base_sensor.inverse();
 }
 
 void SlamBackEnd::ExportState(SlamState* state) const {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/back_end/loop_closure_loss.h"
+#include "core/common/parallel_for.h"
 #include "core/common/pose2d.h"
 #include "core/common/sensor_time.h"
 #include "core/matching/adaptive_voxel_filter.h"
@@ -118,7 +119,11 @@ struct SlamBackEndStats {
 /// probability grid, then refinement with the submap's own matcher: LM on its WSDF for wsdf-lm, GN on its
 /// occupancy grid for hector-gn), and sparse pose adjustment. Pure computation and deterministic: AddNode()
 /// only queues; ProcessQueue() does the slow work and may run on another thread than the front-end if the
-/// caller serialises access. Not thread-safe.
+/// caller serialises access. The loop-closure searches of the nodes between two optimisations read only
+/// the graph as that optimisation left it, so they are independent: they run as one batch (concurrently
+/// through SetParallelFor()) just before the next optimisation or at the end of ProcessQueue(), and their
+/// results are applied in node and candidate order — the same outcome for any batching or thread count.
+/// Not thread-safe.
 class SlamBackEnd {
  public:
   explicit SlamBackEnd(const SlamBackEndOptions& options);
@@ -137,6 +142,9 @@ class SlamBackEnd {
   /// on: a real-time caller that falls behind (a backlog, or a shutdown with nodes still queued) keeps the
   /// graph and its optimisation and skips the expensive part. On by default.
   void SetLoopClosureSearch(bool enabled) { search_enabled_ = enabled; }
+  /// How the batch of loop-closure searches runs (default: one after the other on the calling thread). The
+  /// jobs only read the back-end; the caller's ParallelFor may run them on other threads.
+  void SetParallelFor(ParallelFor parallel_for) { parallel_for_ = std::move(parallel_for); }
 
   /// The correction for the front-end: local (front-end) frame to the optimised global frame.
   const Pose2D& T_global_local() const { return T_global_local_; }
@@ -176,10 +184,22 @@ class SlamBackEnd {
     std::vector<std::size_t> nodes;  // the nodes inserted into it (indices into nodes_), for the distance
   };
 
+  struct LoopClosureSearch {
+    std::size_t node_index;
+    std::size_t finished_index;           // into finished_
+    std::optional<Pose2D> T_submap_base;  // the result: a loop closure found
+  };
+
   void AddToGraph(SlamNode node);
   int EnsureSubmapNode(const std::shared_ptr<const Submap>& submap);
-  void SearchLoopClosures(std::size_t node_index);
-  bool TryLoopClosure(std::size_t node_index, const FinishedSubmap& candidate);
+  /// Adds the searches of `node_index` (the nearest candidates within the budget) to `searches`.
+  void FindLoopClosureCandidates(std::size_t node_index, std::vector<LoopClosureSearch>* searches);
+  /// Runs the searches of the nodes queued in pending_searches_ (through parallel_for_) and adds the closures
+  /// found, in order.
+  void RunPendingSearches();
+  /// Branch and bound plus refinement for one search; const (it may run on any thread).
+  std::optional<Pose2D> MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate) const;
+  void ReleasePoints(std::size_t node_index);
   void Optimize();
 
   SlamBackEndOptions options_;
@@ -194,6 +214,8 @@ class SlamBackEnd {
   Pose2D T_global_local_;
   std::size_t nodes_since_optimization_ = 0;
   bool search_enabled_ = true;
+  std::vector<std::size_t> pending_searches_;  // nodes whose search waits for the batch
+  ParallelFor parallel_for_ = RunSerially;
   SlamBackEndStats stats_;
 };
 

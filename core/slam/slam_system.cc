@@ -32,18 +32,23 @@ std::optional<SlamScanResult> SlamSystem::AddScan(const LaserScan& scan,
   result.front_end = std::move(*front_end);
   result.T_global_base = back_end_.T_global_local() * result.front_end.T_map_base;
   if (result.front_end.inserted) {
-    SlamNode node;
-    node.stamp = scan.stamp;
-    node.T_local_base = result.front_end.T_map_base;
-    node.T_odom_base = T_odom_base;
-    node.T_base_sensor = front_end_.options().T_base_sensor;
-    node.points_sensor = FilterScan(scan, front_end_.options().scan_filter).points_sensor;
-    node.submaps = result.front_end.submap_insertion.submaps;
-    node.finished = result.front_end.submap_insertion.finished;
-    back_end_.AddNode(std::move(node));
+    back_end_.AddNode(MakeNode(scan, T_odom_base, result.front_end, front_end_.options()));
     result.node = nodes_++;
   }
   return result;
+}
+
+SlamNode SlamSystem::MakeNode(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base,
+                              const FrontEndResult& result, const FrontEndOptions& front_end_options) {
+  SlamNode node;
+  node.stamp = scan.stamp;
+  node.T_local_base = result.T_map_base;
+  node.T_odom_base = T_odom_base;
+  node.T_base_sensor = front_end_options.T_base_sensor;
+  node.points_sensor = FilterScan(scan, front_end_options.scan_filter).points_sensor;
+  node.submaps = result.submap_insertion.submaps;
+  node.finished = result.submap_insertion.finished;
+  return node;
 }
 
 SlamState SlamSystem::ExportState() const {

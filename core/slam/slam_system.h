@@ -57,6 +57,11 @@ class SlamSystem {
   /// The front-end options with submaps on (default_scans_per_submap when the front-end's are off); the
   /// daemon builds its front-end with them too.
   static FrontEndOptions WithSubmaps(const SlamSystemOptions& options);
+  /// The pose-graph node of a scan the front-end inserted (`result.inserted`): its stamp, local pose,
+  /// odometry, filtered points and the submaps it went into. For callers that run the front-end and the
+  /// back-end apart (the daemon, the pipelined offline runner), so that every node is made the same way.
+  static SlamNode MakeNode(const LaserScan& scan, const std::optional<Pose2D>& T_odom_base,
+                           const FrontEndResult& result, const FrontEndOptions& front_end_options);
 
  private:
   FrontEnd front_end_;

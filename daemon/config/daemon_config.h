@@ -52,6 +52,8 @@ struct RuntimeConfig {
   /// Nice value of the back-end worker thread, 0..19 (0 = the process's): its loop-closure searches yield
   /// the CPU to the front-end and io threads when the cores are busy.
   int back_end_nice = 10;
+  /// Threads for the back-end's loop-closure searches, the back-end thread included (1: it alone).
+  int back_end_threads = 2;
   /// mlockall(MCL_CURRENT | MCL_FUTURE) at start (when permitted).
   bool lock_memory = true;
   /// A status line is logged this often, seconds.

@@ -207,6 +207,8 @@ void ReadRuntime(YamlFields fields, RuntimeConfig* r) {
   CheckRange(&fields, "back_end_queue_capacity", r->back_end_queue_capacity, 2, 100000);
   fields.Read("back_end_nice", &r->back_end_nice);
   CheckRange(&fields, "back_end_nice", r->back_end_nice, 0, 19);
+  fields.Read("back_end_threads", &r->back_end_threads);
+  CheckRange(&fields, "back_end_threads", r->back_end_threads, 1, 64);
   fields.Read("front_end_priority", &r->front_end_priority);
   CheckRange(&fields, "front_end_priority", r->front_end_priority, 0, 99);
   fields.Read("lock_memory", &r->lock_memory);
@@ -331,6 +333,7 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", sensor_queue_capacity: " << c.runtime.sensor_queue_capacity
       << ", back_end_queue_capacity: " << c.runtime.back_end_queue_capacity
       << ", back_end_nice: " << c.runtime.back_end_nice
+      << ", back_end_threads: " << c.runtime.back_end_threads
       << ", lidar_silent_timeout_s: " << c.runtime.lidar_silent_timeout_s << "}";
   return out.str();
 }

@@ -18,6 +18,7 @@ target_sources(wsdf_runtime_lib PRIVATE
   sensor_to_scan.cc
   systemd_notifier.cc
   time_ordering_stage.cc
+  worker_pool.cc
 )
 target_include_directories(wsdf_runtime_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wsdf_runtime_lib PUBLIC wsdf_daemon_lib wsdf_vocabulary_file wsdf_core wsdf_relocalisation wsdf_drivers PkgConfig::SYSTEMD

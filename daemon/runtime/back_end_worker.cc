@@ -67,6 +67,10 @@ void BackEndWorker::Run() {
   // Status shows the nice value in effect (0 when it could not be set; the worker runs on regardless).
   if (options_.nice > 0 && LowerCurrentThreadPriority(options_.nice).empty())
     stats_.nice.store(options_.nice);
+  if (options_.search_threads > 1) {
+    search_pool_ = std::make_unique<WorkerPool>(options_.search_threads, options_.nice);
+    slam_.SetParallelFor(search_pool_->AsParallelFor());
+  }
   BackEndScan scan;
   SaveRequest save;
   for (;;) {

@@ -25,6 +25,7 @@
 #include "core/slam/slam_state.h"
 #include "core/submaps/submap.h"
 #include "daemon/runtime/bounded_queue.h"
+#include "daemon/runtime/worker_pool.h"
 #include "daemon/server/daemon_service.h"
 
 namespace wsdf::runtime {
@@ -55,6 +56,9 @@ struct BackEndWorkerOptions {
   int nice = 10;
   /// Every save also writes the whole SLAM state, `<name>.wsdfstate` (daemon/state/ format, atomically).
   bool save_state = true;
+  /// Threads that run the back-end's batches of loop-closure searches, the worker thread included (its
+  /// helpers have its nice value); 1: the worker alone. The graph is the same for any count.
+  int search_threads = 2;
 };
 
 /// Counters of BackEndWorker; readable from any thread.
@@ -176,6 +180,7 @@ class BackEndWorker {
   bool finished_ = false;
   std::unique_ptr<Relocaliser> describer_;                // null: states are saved without descriptions
   std::vector<SlamStateSubmapDescription> descriptions_;  // by submap id, of finished submaps
+  std::unique_ptr<WorkerPool> search_pool_;               // made on the worker thread; see search_threads
   // Published to other threads.
   mutable std::mutex correction_mutex_;
   Pose2D T_global_local_;

@@ -11,7 +11,6 @@
 #include <boost/asio/post.hpp>
 #pragma GCC diagnostic pop
 
-#include "core/front_end/scan_filter.h"
 #include "core/slam/slam_system.h"
 #include "daemon/files/vocabulary_file.h"
 #include "daemon/runtime/process_cpu_meter.h"
@@ -65,7 +64,7 @@ Pipeline::Pipeline(const DaemonConfig& config, std::shared_ptr<spdlog::logger> l
       back_end_(BackEndWorkerOptions{static_cast<std::size_t>(config.runtime.back_end_queue_capacity),
                                      config.slam.back_end, config.front_end.wsdf_lm.map.resolution_m,
                                      config.state.directory, config.runtime.back_end_nice,
-                                     config.state.save_state}),
+                                     config.state.save_state, config.runtime.back_end_threads}),
       odometry_wait_(kOdometryWaitFrames, kOdometryMaxWait),
       rates_(std::make_unique<RateState>()) {}
 
@@ -330,14 +329,8 @@ void Pipeline::ProcessScan(const ProjectedScan& scan, SteadyClock::time_point co
   item.stamp = scan.scan.stamp;
   item.T_local_base = result->T_map_base;
   item.inserted = result->inserted;
-  if (result->inserted) {  // A pose-graph node, as SlamSystem::AddScan makes it.
-    item.node.T_local_base = result->T_map_base;
-    item.node.T_odom_base = scan.T_odom_base;
-    item.node.T_base_sensor = front_end_->options().T_base_sensor;
-    item.node.points_sensor = FilterScan(scan.scan, front_end_->options().scan_filter).points_sensor;
-    item.node.submaps = result->submap_insertion.submaps;
-    item.node.finished = result->submap_insertion.finished;
-  }
+  if (result->inserted)  // A pose-graph node, as SlamSystem::AddScan makes it.
+    item.node = SlamSystem::MakeNode(scan.scan, scan.T_odom_base, *result, front_end_->options());
   back_end_.Submit(std::move(item));
 }
 

@@ -2,6 +2,7 @@
 // trajectory (TUM), the map (PGM + YAML for map_server, PNG with the trajectory) and a summary.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -91,11 +93,12 @@ void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::Offline
       "(candidates over budget %zu)\n",
       b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected, b.loop_closures_disabled,
       b.candidates_skipped);
+  std::printf("back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s)\n", s.back_end_wall_s,
+              s.optimization_wall_s, s.constraint_search_wall_s);
   std::printf(
-      "back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s); total real-time factor "
-      "%.1fx\n",
-      s.back_end_wall_s, s.optimization_wall_s, s.constraint_search_wall_s,
-      s.total_real_time_factor(r.data_duration_s, r.front_end_wall_s));
+      "whole run         %.3f s on %d thread%s (front-end and back-end %s); total real-time factor %.1fx\n",
+      s.run_wall_s, s.threads, s.threads == 1 ? "" : "s",
+      s.threads == 1 ? "one after the other" : "overlapping", s.total_real_time_factor(r.data_duration_s));
 }
 
 }  // namespace
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
   bool no_odometry = false, print_poses = false, slam = false;
   wsdf::LocaliseCommand localise;
   std::size_t max_scans = std::numeric_limits<std::size_t>::max();
+  int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
   wsdf::PcapInputRequest pcap;
   auto* log_option = app.add_option("LOG", log_path, "CARMEN log (FLASER/ROBOTLASER1/ODOM; plain or gzip)")
                          ->check(CLI::ExistingFile);
@@ -140,6 +144,11 @@ int main(int argc, char** argv) {
       ->needs(save_state_option)
       ->check(CLI::ExistingFile);
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
+  app.add_option(
+         "--threads", threads,
+         "with --slam: threads (1: all on one; more: the back-end on its own thread and its loop-closure "
+         "searches spread over this many; the output is the same)")
+      ->check(CLI::Range(1, 64));
   app.add_flag("--no-odometry", no_odometry, "ignore odometry (constant-velocity prediction)");
   app.add_option("--config", config_path,
                  "YAML configuration (front_end, slam and localisation sections, config/wsdf.yaml)")
@@ -241,7 +250,7 @@ int main(int argc, char** argv) {
         }
       };
   wsdf::OfflineRunner runner(options, max_scans);
-  wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans);
+  wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans, threads);
   wsdf::SlamState state;
   if (slam)
     slam_runner.Run(log, on_scan, save_state.empty() ? nullptr : &state);

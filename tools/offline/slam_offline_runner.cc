@@ -1,12 +1,17 @@
 #include "tools/offline/slam_offline_runner.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
+#include <exception>
 #include <optional>
+#include <thread>
 
 #include "core/front_end/scan_filter.h"
 #include "core/map/occupancy_grid.h"
 #include "core/matching/scan_to_map_matcher.h"
+#include "daemon/runtime/bounded_queue.h"
+#include "daemon/runtime/worker_pool.h"
 
 namespace wsdf {
 namespace {
@@ -24,14 +29,52 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-SlamOfflineRunner::SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans)
-    : options_(options), max_scans_(max_scans) {}
+SlamOfflineRunner::SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans, int threads)
+    : options_(options), max_scans_(max_scans), threads_(threads) {
+  assert(threads >= 1);
+}
 
 void SlamOfflineRunner::Run(
     const carmen::CarmenLog& log,
     const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan, SlamState* state) {
-  SlamSystem slam(options_);
+  const auto run_start = std::chrono::steady_clock::now();
+  FrontEnd front_end(SlamSystem::WithSubmaps(options_));
+  SlamBackEnd back_end(options_.back_end);
+  std::optional<runtime::WorkerPool> pool;
+  if (threads_ > 1) {
+    pool.emplace(threads_);
+    back_end.SetParallelFor(pool->AsParallelFor());
+  }
   const std::size_t total = std::min(log.scans.size(), max_scans_);
+  // The back-end's thread (threads > 1) takes the nodes in order, as many as are queued at a time. Room
+  // for every scan: nothing is ever refused (offline, every node counts).
+  runtime::BoundedQueue<SlamNode> nodes_queue(threads_ > 1 ? total + 1 : 0,
+                                              runtime::DropPolicy::kRejectNewest);
+  std::exception_ptr back_end_error;
+  const auto back_end_loop = [&] {
+    try {
+      SlamNode node;
+      while (true) {
+        if (!nodes_queue.PopFor(&node, std::chrono::seconds(1))) {
+          if (nodes_queue.closed() && nodes_queue.size() == 0) break;
+          continue;  // a timeout: the front-end is still running
+        }
+        const auto start = std::chrono::steady_clock::now();
+        back_end.AddNode(std::move(node));
+        while (nodes_queue.TryPop(&node)) back_end.AddNode(std::move(node));
+        back_end.ProcessQueue();
+        slam_report_.back_end_wall_s += SecondsSince(start);
+      }
+      const auto start = std::chrono::steady_clock::now();
+      back_end.Finish();
+      slam_report_.back_end_wall_s += SecondsSince(start);
+    } catch (...) {
+      back_end_error = std::current_exception();
+    }
+  };
+  std::thread back_end_thread;
+  if (threads_ > 1) back_end_thread = std::thread(back_end_loop);
+
   std::vector<double> latencies_ms;
   latencies_ms.reserve(total);
   struct ScanRecord {
@@ -41,28 +84,52 @@ void SlamOfflineRunner::Run(
   };
   std::vector<ScanRecord> records;
   std::optional<std::size_t> last_node;
+  std::size_t nodes = 0;
+  // The back-end thread must be joined however the loop below ends.
+  struct JoinOnExit {
+    runtime::BoundedQueue<SlamNode>& queue;
+    std::thread& thread;
+    ~JoinOnExit() {
+      queue.Close();
+      if (thread.joinable()) thread.join();
+    }
+  } join_on_exit{nodes_queue, back_end_thread};
   for (std::size_t i = 0; i < total; ++i) {
     const carmen::CarmenScan& scan = log.scans[i];
     const auto start = std::chrono::steady_clock::now();
-    const std::optional<SlamScanResult> result = slam.AddScan(scan.scan, scan.odometry_pose);
+    const std::optional<FrontEndResult> result = front_end.AddScan(scan.scan, scan.odometry_pose);
     latencies_ms.push_back(SecondsSince(start) * 1e3);
-    const auto back_end_start = std::chrono::steady_clock::now();
-    slam.DoBackEndWork();
-    slam_report_.back_end_wall_s += SecondsSince(back_end_start);
-    if (!result.has_value()) continue;  // out of order: counted by the front-end
-    if (result->node.has_value()) {
-      last_node = result->node;
+    if (result.has_value() && result->inserted) {
+      SlamNode node = SlamSystem::MakeNode(scan.scan, scan.odometry_pose, *result, front_end.options());
+      if (threads_ > 1) {
+        [[maybe_unused]] const bool queued = nodes_queue.Push(std::move(node));
+        assert(queued);
+      } else {
+        const auto back_end_start = std::chrono::steady_clock::now();
+        back_end.AddNode(std::move(node));
+        back_end.ProcessQueue();
+        slam_report_.back_end_wall_s += SecondsSince(back_end_start);
+      }
+      last_node = nodes++;
       node_log_index_.push_back(i);
     }
-    records.push_back({scan.ipc_timestamp_s, result->front_end.T_map_base, last_node});
-    on_scan(i + 1, total, result->front_end);
+    if (!result.has_value()) continue;  // out of order: counted by the front-end
+    records.push_back({scan.ipc_timestamp_s, result->T_map_base, last_node});
+    on_scan(i + 1, total, *result);
   }
-  const auto finish_start = std::chrono::steady_clock::now();
-  slam.Finish();
-  slam_report_.back_end_wall_s += SecondsSince(finish_start);
-  if (state != nullptr) *state = slam.ExportState();
+  nodes_queue.Close();
+  if (threads_ > 1)
+    back_end_thread.join();
+  else
+    back_end_loop();  // nothing queued: just the final optimisation (pushes never happen at one thread)
+  if (back_end_error) std::rethrow_exception(back_end_error);
+  slam_report_.run_wall_s = SecondsSince(run_start);
+  slam_report_.threads = threads_;
+  if (state != nullptr) {
+    state->front_end = front_end.options();
+    back_end.ExportState(state);
+  }
 
-  const SlamBackEnd& back_end = slam.back_end();
   for (const ScanRecord& record : records) {
     Pose2D pose = record.T_local_base;
     if (record.last_node.has_value()) {
@@ -79,10 +146,10 @@ void SlamOfflineRunner::Run(
   report_.latency_p99_ms = Percentile(latencies_ms, 0.99);
   report_.latency_max_ms =
       latencies_ms.empty() ? 0.0 : *std::max_element(latencies_ms.begin(), latencies_ms.end());
-  report_.map_bytes = slam.front_end().MemoryBytes();
+  report_.map_bytes = front_end.MemoryBytes();
   for (const auto& submap : back_end.submaps())
     report_.map_bytes += submap->finished() ? submap->MemoryBytes() : 0;
-  report_.front_end = slam.front_end().stats();
+  report_.front_end = front_end.stats();
   slam_report_.back_end = back_end.stats();
   slam_report_.optimization_wall_s = back_end.stats().optimizer_solve_time_s;
   slam_report_.constraint_search_wall_s =
@@ -122,8 +189,9 @@ nlohmann::json SlamOfflineRunner::SummaryJson() const {
           {"back_end_wall_s", slam_report_.back_end_wall_s},
           {"optimization_wall_s", slam_report_.optimization_wall_s},
           {"constraint_search_wall_s", slam_report_.constraint_search_wall_s},
-          {"total_real_time_factor",
-           slam_report_.total_real_time_factor(report_.data_duration_s, report_.front_end_wall_s)}};
+          {"run_wall_s", slam_report_.run_wall_s},
+          {"threads", slam_report_.threads},
+          {"total_real_time_factor", slam_report_.total_real_time_factor(report_.data_duration_s)}};
 }
 
 }  // namespace wsdf

@@ -16,22 +16,29 @@ namespace wsdf {
 
 /// Wall-clock figures of the back-end, measured here in the tool.
 struct SlamRunReport {
-  double back_end_wall_s = 0.0;      ///< Time in SlamSystem::DoBackEndWork and Finish.
+  double back_end_wall_s = 0.0;      ///< Time in the back-end's ProcessQueue and Finish.
   double optimization_wall_s = 0.0;  ///< Ceres' own solve times (summed).
   double constraint_search_wall_s =
       0.0;  ///< back_end_wall_s − optimisation: node insertion and loop closure.
+  /// The whole run, from the first scan to the end of the final optimisation: with threads the front-end
+  /// and the back-end overlap, so this is less than their sum.
+  double run_wall_s = 0.0;
+  int threads = 1;
   SlamBackEndStats back_end;
-  double total_real_time_factor(double data_duration_s, double front_end_wall_s) const {
-    const double wall_s = front_end_wall_s + back_end_wall_s;
-    return wall_s > 0.0 ? data_duration_s / wall_s : 0.0;
+  double total_real_time_factor(double data_duration_s) const {
+    return run_wall_s > 0.0 ? data_duration_s / run_wall_s : 0.0;
   }
 };
 
-/// Runs the whole SLAM system over a CARMEN log, synchronously (the back-end's work after every scan, on the
-/// same thread: deterministic), and writes the trajectory at the optimised poses. Not thread-safe.
+/// Runs the whole SLAM system over a CARMEN log and writes the trajectory at the optimised poses. With one
+/// thread the back-end's work follows every scan on the calling thread; with more, the front-end runs on the
+/// calling thread and the back-end on its own (fed every inserted scan in order, as the daemon's worker is),
+/// its batches of loop-closure searches spread over `threads` workers. The back-end's result does not depend
+/// on when its work runs (SlamBackEnd), so every thread count gives the same bytes. Not thread-safe.
 class SlamOfflineRunner {
  public:
-  SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans);
+  /// `threads` ≥ 1 (1: everything on the calling thread).
+  SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans, int threads = 1);
 
   /// Runs the log; when `state` is given, it receives the map (SlamSystem::ExportState()) at the end.
   void Run(const carmen::CarmenLog& log,
@@ -51,6 +58,7 @@ class SlamOfflineRunner {
  private:
   SlamSystemOptions options_;
   std::size_t max_scans_;
+  int threads_;
   std::vector<StampedPose2D> trajectory_;
   std::vector<std::size_t> node_log_index_;  // log scan index of each node
   std::vector<Pose2D> node_poses_;           // optimised, after Run

@@ -57,6 +57,41 @@ TEST(PrecomputationGridStack, SumValuesEqualsTheSumOfValues) {
   }
 }
 
+// With a pruning level the sum may stop early, but only with a value that is at most that level and at least
+// the true sum; every value above the level is the exact sum.
+TEST(PrecomputationGridStack, SumValuesStopsOnlyBelowThePruningLevel) {
+  std::mt19937 rng(9);
+  std::uniform_int_distribution<int> value(0, 200), coordinate(-30, 30);
+  ProbabilityGrid grid(0.05, Eigen::Vector2i(-10, -10), Eigen::Vector2i(21, 21));
+  for (int y = 0; y < 21; ++y)
+    for (int x = 0; x < 21; ++x)
+      grid.Set(Eigen::Vector2i(-10 + x, -10 + y), static_cast<std::uint8_t>(value(rng)));
+  const PrecomputationGridStack stack(grid, 2);
+  EXPECT_LE(stack.max_value(0), 200);
+  EXPECT_EQ(stack.max_value(2), stack.max_value(0));
+  int stopped = 0, exact = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Eigen::Vector2i> cells;
+    const int n = 1 + trial % 50;
+    for (int i = 0; i < n; ++i) cells.emplace_back(coordinate(rng), coordinate(rng));
+    for (int h = 0; h <= 2; ++h) {
+      const std::int64_t full = stack.SumValues(h, cells, Eigen::Vector2i::Zero());
+      for (const std::int64_t level : {full - 1, full, full + 1, full / 2, 2 * full + 50}) {
+        const std::int64_t pruned = stack.SumValues(h, cells, Eigen::Vector2i::Zero(), level);
+        if (pruned > level) {
+          ASSERT_EQ(pruned, full) << "level " << level;
+          ++exact;
+        } else {
+          ASSERT_LE(full, pruned) << "level " << level;
+          if (pruned != full) ++stopped;
+        }
+      }
+    }
+  }
+  EXPECT_GT(stopped, 100);  // the early stop happens
+  EXPECT_GT(exact, 100);
+}
+
 TEST(PrecomputationGridStack, EmptyGridReadsZero) {
   const ProbabilityGrid grid(0.05, Eigen::Vector2i::Zero(), Eigen::Vector2i::Zero());
   const PrecomputationGridStack stack(grid, 3);

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,11 +18,20 @@ struct LoopRun {
   SlamBackEndStats stats;
 };
 
+// How the back-end's work is run: the batch of loop-closure searches through `parallel_for` (default:
+// serially), and DoBackEndWork() after every n-th scan only (a worker that falls behind takes several nodes
+// at once).
+struct BackEndSchedule {
+  ParallelFor parallel_for;
+  int work_every_n_scans = 1;
+};
+
 // Two laps of a circle (radius 2.5 m) round the pillar of the synthetic room, with noisy ranges and odometry
 // that under-reports rotation by 10 %. `before_finish` may tamper with the back-end before the last
 // optimisation.
 LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>& before_finish = {},
-                     double search_distance_m = SlamBackEndOptions().loop_closure_search_distance_m) {
+                     double search_distance_m = SlamBackEndOptions().loop_closure_search_distance_m,
+                     const BackEndSchedule& schedule = {}) {
   const auto world = testing::SyntheticWorld::Room();
   SlamSystemOptions options;
   options.back_end.loop_closure_search_distance_m = search_distance_m;
@@ -33,6 +43,7 @@ LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>&
   options.back_end.loop_closure.window_y_m = 1.0;
   options.back_end.loop_closure.window_yaw_rad = 0.2;
   SlamSystem slam(options);
+  if (schedule.parallel_for) slam.mutable_back_end().SetParallelFor(schedule.parallel_for);
   std::mt19937 rng(7);
   std::normal_distribution<float> range_noise(0.0f, 0.01f);
   const Pose2D start(2.5, -1.5, 0.0);
@@ -46,7 +57,7 @@ LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>&
     const auto result = slam.AddScan(scan, odometry);
     EXPECT_TRUE(result.has_value());
     if (result->node.has_value()) run.node_truth.push_back(start.inverse() * truth);
-    slam.DoBackEndWork();
+    if ((i + 1) % schedule.work_every_n_scans == 0) slam.DoBackEndWork();
     truth = truth * step;
     odometry = odometry * Pose2D(step.x(), 0.0, 0.9 * step.yaw());
   }
@@ -76,16 +87,42 @@ TEST_P(SlamLoop, ClosesTheLoopAndStaysOnTheTruth) {
   EXPECT_LT(MaxDistance(run.node_poses, run.node_truth), 0.08);
 }
 
-TEST_P(SlamLoop, TwoRunsGiveIdenticalPoses) {
-  const LoopRun a = DriveTwoLaps(GetParam());
-  const LoopRun b = DriveTwoLaps(GetParam());
+void ExpectIdenticalPoses(const LoopRun& a, const LoopRun& b) {
   ASSERT_EQ(a.node_poses.size(), b.node_poses.size());
   for (std::size_t i = 0; i < a.node_poses.size(); ++i) {
     ASSERT_EQ(a.node_poses[i].x(), b.node_poses[i].x()) << i;
     ASSERT_EQ(a.node_poses[i].y(), b.node_poses[i].y()) << i;
     ASSERT_EQ(a.node_poses[i].yaw(), b.node_poses[i].yaw()) << i;
   }
+  EXPECT_EQ(a.stats.loop_closures_tried, b.stats.loop_closures_tried);
   EXPECT_EQ(a.stats.loop_closures_accepted, b.stats.loop_closures_accepted);
+  EXPECT_EQ(a.stats.optimizations, b.stats.optimizations);
+}
+
+TEST_P(SlamLoop, TwoRunsGiveIdenticalPoses) {
+  ExpectIdenticalPoses(DriveTwoLaps(GetParam()), DriveTwoLaps(GetParam()));
+}
+
+// The searches between two optimisations are independent: running them concurrently, in reverse order, or
+// in batches of several nodes (a back-end called less often) gives the same graph, bit for bit.
+TEST_P(SlamLoop, SearchesGiveTheSameGraphWhateverTheirScheduling) {
+  const LoopRun serial = DriveTwoLaps(GetParam());
+  ASSERT_GT(serial.stats.loop_closures_accepted, 0u);
+  std::size_t jobs_run = 0;
+  const ParallelFor threaded_reverse = [&jobs_run](std::size_t count,
+                                                   const std::function<void(std::size_t)>& job) {
+    std::vector<std::thread> threads;
+    for (std::size_t i = count; i-- > 0;) threads.emplace_back([&job, i] { job(i); });
+    for (std::thread& thread : threads) thread.join();
+    jobs_run += count;
+  };
+  const LoopRun threaded = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
+                                        {threaded_reverse, 1});
+  EXPECT_EQ(jobs_run, serial.stats.loop_closures_tried);
+  ExpectIdenticalPoses(serial, threaded);
+  const LoopRun batched = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
+                                       {threaded_reverse, 7});
+  ExpectIdenticalPoses(serial, batched);
 }
 
 TEST_P(SlamLoop, FalseLoopClosureDoesNotBendTheMap) {

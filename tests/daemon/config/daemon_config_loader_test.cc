@@ -40,6 +40,7 @@ TEST(DaemonConfigLoaderTest, TheShippedFileStatesTheBuiltInDefaults) {
   const DaemonConfig defaults;
   EXPECT_EQ(shipped->runtime.sensor_queue_capacity, defaults.runtime.sensor_queue_capacity);
   EXPECT_EQ(shipped->runtime.back_end_queue_capacity, defaults.runtime.back_end_queue_capacity);
+  EXPECT_EQ(shipped->runtime.back_end_threads, defaults.runtime.back_end_threads);
   EXPECT_EQ(shipped->runtime.front_end_priority, defaults.runtime.front_end_priority);
   EXPECT_EQ(shipped->runtime.status_interval_s, defaults.runtime.status_interval_s);
   EXPECT_EQ(shipped->runtime.lidar_silent_timeout_s, defaults.runtime.lidar_silent_timeout_s);
@@ -127,6 +128,7 @@ TEST(DaemonConfigLoaderTest, OutOfRangeAndWrongTypesAreErrorsNamingTheirPath) {
       {"lidar: {model: rs32}", "lidar.model"},
       {"runtime: {front_end_priority: 100}", "runtime.front_end_priority"},
       {"runtime: {sensor_queue_capacity: 1}", "runtime.sensor_queue_capacity"},
+      {"runtime: {back_end_threads: 0}", "runtime.back_end_threads"},
       {"runtime: {lock_memory: maybe}", "runtime.lock_memory"},
       {"projection: {rings: [7, 80]}", "projection.rings"},
       {"projection: {mode: sideways}", "projection.mode"},

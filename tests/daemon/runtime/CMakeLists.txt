@@ -12,6 +12,7 @@ wsdf_add_gtest(NAME daemon_runtime_tests
     rate_limited_logger_test.cc
     sensor_to_scan_test.cc
     time_ordering_stage_test.cc
+    worker_pool_test.cc
   LIBS wsdf_runtime_lib wsdf_runtime_test_util wsdf_synth)
 target_compile_definitions(daemon_runtime_tests PRIVATE WSDF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

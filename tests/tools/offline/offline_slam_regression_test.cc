@@ -1,6 +1,7 @@
 // End-to-end regression guard for `wsdf-offline --slam`: the whole system (submaps, branch-and-bound loop
 // closure, pose graph) on the first 600 scans of the real MIT CSAIL log, scored with the Freiburg relations
-// inside them; and determinism: two runs give bit-identical trajectories.
+// inside them; and determinism: two runs, one on a single thread and one with the back-end on its own
+// thread and its searches spread over three, give bit-identical trajectories.
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -27,7 +28,7 @@ TEST(CsailSlamPrefix, StaysWithinMeasuredBoundAndIsDeterministic) {
   }
   ASSERT_GT(relations.size(), 200u);
   SlamSystemOptions options;
-  SlamOfflineRunner first(options, kScans), second(options, kScans);
+  SlamOfflineRunner first(options, kScans, 1), second(options, kScans, 3);
   first.Run(log, [](std::size_t, std::size_t, const FrontEndResult&) {});
   second.Run(log, [](std::size_t, std::size_t, const FrontEndResult&) {});
   ASSERT_EQ(first.trajectory().size(), kScans);
