@@ -81,6 +81,8 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.ReadDegrees("alternative_min_difference_deg", &options->alternative_min_difference_rad);
   fields.Read("odometry_prior_sigma_m", &options->odometry_prior_sigma_m);
   fields.ReadDegrees("odometry_prior_sigma_deg", &options->odometry_prior_sigma_rad);
+  fields.Read("match_prior_translation_weight", &options->match_prior_translation_weight);
+  fields.Read("match_prior_rotation_weight", &options->match_prior_rotation_weight);
   fields.ReadDegrees("rotation_hypotheses_deg", &options->rotation_hypotheses_rad);
   fields.Read("rotation_hypotheses_min_motion_m", &options->rotation_hypotheses_min_motion_m);
   fields.ReadDegrees("rotation_hypotheses_min_motion_deg", &options->rotation_hypotheses_min_motion_rad);

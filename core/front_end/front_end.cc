@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+
+#include "core/matching/match_prior.h"
 
 namespace wsdf {
 namespace {
@@ -48,6 +51,8 @@ std::string FrontEndOptions::Validate() const {
   }
   if (const std::string error = submaps.Validate(); !error.empty()) return error;
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
+  if (!(match_prior_translation_weight >= 0.0) || !(match_prior_rotation_weight >= 0.0))
+    return "match_prior_translation_weight and match_prior_rotation_weight must be >= 0";
   if (!(odometry_prior_sigma_m >= 0.0) || !(odometry_prior_sigma_rad > 0.0))
     return "odometry_prior_sigma_m must be >= 0 and odometry_prior_sigma_rad > 0";
   for (const double angle_rad : rotation_hypotheses_rad) {
@@ -190,13 +195,20 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
     const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
+    std::optional<MatchPrior> prior;
+    if (predictions.front().source == PredictionSource::kOdometry &&
+        (options_.match_prior_translation_weight > 0.0 || options_.match_prior_rotation_weight > 0.0)) {
+      prior = MatchPrior{predictions.front().T_map_base * options_.T_base_sensor,
+                         options_.match_prior_translation_weight, options_.match_prior_rotation_weight};
+    }
+    const MatchPrior* match_prior = prior.has_value() ? &*prior : nullptr;
     std::size_t best = 0;
     bool any_usable = false;
     std::vector<std::optional<ScanMatchResult>> matches(predictions.size());
     for (std::size_t i = 0; i < predictions.size(); ++i) {
       const Pose2D predicted_T_map_sensor = predictions[i].T_map_base * options_.T_base_sensor;
-      const ScanMatchResult match =
-          map.MatchLevels(filtered.points_sensor, predicted_T_map_sensor, map.levels() - 1, screen_level);
+      const ScanMatchResult match = map.MatchLevels(filtered.points_sensor, predicted_T_map_sensor,
+                                                    map.levels() - 1, screen_level, match_prior);
       any_usable = any_usable || match.usable();
       if (!AcceptMatch(match, predicted_T_map_sensor)) continue;
       matches[i] = match;
@@ -212,7 +224,8 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     }
     if (result.matched && screen_level > 0) {
       const Pose2D predicted_T_map_sensor = predictions[best].T_map_base * options_.T_base_sensor;
-      ScanMatchResult refined = map.MatchLevels(filtered.points_sensor, result.match.T_map_sensor, 0, 0);
+      ScanMatchResult refined =
+          map.MatchLevels(filtered.points_sensor, result.match.T_map_sensor, 0, 0, match_prior);
       refined.iterations += result.match.iterations;
       result.matched = AcceptMatch(refined, predicted_T_map_sensor);
       result.match = refined;

@@ -49,6 +49,13 @@ struct FrontEndOptions {
   /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged).
   double odometry_prior_sigma_m = 0.6;
   double odometry_prior_sigma_rad = 0.1;
+  /// With odometry, the odometry prediction is also a prior inside every match (MatchPrior: weights per
+  /// scan point, per m² and rad²), so that a match cannot slide far along a direction the scan does not see
+  /// (a corridor's axis) while the walls still decide across it. 0: off. The translation weight was chosen
+  /// over 22 drifting variants of intel and aces (docs/BENCHMARKS.md §9.4: --slam logs below 0.5 m ATE
+  /// 8 → 17); rotation is left to the geometry and the rotation hypotheses below.
+  double match_prior_translation_weight = 0.01;
+  double match_prior_rotation_weight = 0.0;
   /// With odometry, also match from the odometry prediction turned by ± each of these angles about the base
   /// frame, when the odometry increment since the previous scan is at least
   /// `rotation_hypotheses_min_motion_m` or `rotation_hypotheses_min_motion_rad` (the heading error of wheel

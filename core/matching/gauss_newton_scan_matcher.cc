@@ -23,12 +23,14 @@ GaussNewtonScanMatcher::GaussNewtonScanMatcher(const GaussNewtonOptions& options
 
 ScanMatchResult GaussNewtonScanMatcher::Match(const ScanResidualField& field,
                                               std::span<const Eigen::Vector2d> points_sensor,
-                                              const Pose2D& initial_T_map_sensor, int iterations) const {
+                                              const Pose2D& initial_T_map_sensor, int iterations,
+                                              const MatchPrior* prior) const {
   const RobustLoss squared;  // Hector minimises plain squares
   ScanMatchResult result;
   result.T_map_sensor = initial_T_map_sensor;
   ScanNormalEquations eq = BuildScanNormalEquations(field, points_sensor, initial_T_map_sensor, squared);
   result.initial_cost = eq.cost;
+  double prior_cost = prior != nullptr ? prior->AddTo(initial_T_map_sensor, &eq) : 0.0;
   result.termination = MatchTermination::kMaxIterations;
   if (eq.points_in_map < options_.min_points_in_map) {
     result.termination = MatchTermination::kTooFewPoints;
@@ -47,7 +49,12 @@ ScanMatchResult GaussNewtonScanMatcher::Match(const ScanResidualField& field,
     step.z() = std::clamp(step.z(), -options_.max_rotation_step_rad, options_.max_rotation_step_rad);
     result.T_map_sensor = ApplyStep(result.T_map_sensor, step);
     eq = BuildScanNormalEquations(field, points_sensor, result.T_map_sensor, squared);
+    prior_cost = prior != nullptr ? prior->AddTo(result.T_map_sensor, &eq) : 0.0;
     if (step.norm() <= options_.step_tolerance) result.termination = MatchTermination::kStepTooSmall;
+  }
+  if (prior != nullptr) {  // the scan's own cost and normal equations
+    eq.cost -= prior_cost;
+    eq.H.diagonal() -= prior->Weights(eq.points_in_map);
   }
   result.final_cost = eq.cost;
   result.points_in_map = eq.points_in_map;

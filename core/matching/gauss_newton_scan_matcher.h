@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/common/pose2d.h"
+#include "core/matching/match_prior.h"
 #include "core/matching/scan_match_result.h"
 #include "core/matching/scan_residual_field.h"
 
@@ -32,8 +33,10 @@ class GaussNewtonScanMatcher {
  public:
   explicit GaussNewtonScanMatcher(const GaussNewtonOptions& options);
 
+  /// With `prior` (if any) added to the cost; the result's costs and covariance are the scan's alone.
   ScanMatchResult Match(const ScanResidualField& field, std::span<const Eigen::Vector2d> points_sensor,
-                        const Pose2D& initial_T_map_sensor, int iterations) const;
+                        const Pose2D& initial_T_map_sensor, int iterations,
+                        const MatchPrior* prior = nullptr) const;
 
  private:
   GaussNewtonOptions options_;

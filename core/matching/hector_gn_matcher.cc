@@ -22,9 +22,10 @@ HectorGnMatcher::HectorGnMatcher(const HectorGnMatcherOptions& options)
 }
 
 ScanMatchResult HectorGnMatcher::MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
-                                            const Pose2D& T_map_sensor_guess) const {
+                                            const Pose2D& T_map_sensor_guess, const MatchPrior* prior) const {
   const int budget = level == 0 ? gn_options_.fine_iterations : gn_options_.coarse_iterations;
-  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess, budget);
+  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess, budget,
+                        prior);
 }
 
 double HectorGnMatcher::LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,

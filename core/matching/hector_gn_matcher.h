@@ -36,7 +36,7 @@ class HectorGnMatcher final : public ScanToMapMatcher {
 
  protected:
   ScanMatchResult MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
-                             const Pose2D& T_map_sensor_guess) const override;
+                             const Pose2D& T_map_sensor_guess, const MatchPrior* prior) const override;
   double LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
                    const Pose2D& T_map_sensor) const override;
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/common/pose2d.h"
+#include "core/matching/match_prior.h"
 #include "core/matching/robust_loss.h"
 #include "core/matching/scan_match_result.h"
 #include "core/matching/scan_residual_field.h"
@@ -54,9 +55,10 @@ class LevenbergMarquardtScanMatcher {
  public:
   explicit LevenbergMarquardtScanMatcher(const LevenbergMarquardtOptions& options);
 
-  /// Matches `points_sensor` starting from `initial_T_map_sensor`.
+  /// Matches `points_sensor` starting from `initial_T_map_sensor`, with `prior` (if any) added to the cost;
+  /// the result's costs and covariance are the scan's alone.
   ScanMatchResult Match(const ScanResidualField& field, std::span<const Eigen::Vector2d> points_sensor,
-                        const Pose2D& initial_T_map_sensor) const;
+                        const Pose2D& initial_T_map_sensor, const MatchPrior* prior = nullptr) const;
 
  private:
   LevenbergMarquardtOptions options_;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/common/pose2d.h"
+#include "core/matching/match_prior.h"
 #include "core/matching/scan_match_result.h"
 
 namespace wsdf {
@@ -24,8 +25,10 @@ class ScanToMapMatcher {
   /// level that cannot match (too few points in its map yet) leaves the guess to the finer levels. Costs in
   /// the result are those of `finest_level`; `iterations` is the sum over the levels. The one coarse-to-fine
   /// loop of both pipelines: they differ only in MatchLevel and LevelCost.
+  /// `prior` (if any) is added to every level's cost (MatchPrior).
   ScanMatchResult MatchLevels(std::span<const Eigen::Vector2d> points_sensor,
-                              const Pose2D& initial_T_map_sensor, int coarsest_level, int finest_level) const;
+                              const Pose2D& initial_T_map_sensor, int coarsest_level, int finest_level,
+                              const MatchPrior* prior = nullptr) const;
   /// Matches over the whole pyramid.
   ScanMatchResult Match(std::span<const Eigen::Vector2d> points_sensor,
                         const Pose2D& initial_T_map_sensor) const {
@@ -40,7 +43,7 @@ class ScanToMapMatcher {
  protected:
   /// One level's match from `T_map_sensor_guess`.
   virtual ScanMatchResult MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
-                                     const Pose2D& T_map_sensor_guess) const = 0;
+                                     const Pose2D& T_map_sensor_guess, const MatchPrior* prior) const = 0;
   /// The matcher's cost of the points at `T_map_sensor` on one level.
   virtual double LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,
                            const Pose2D& T_map_sensor) const = 0;

@@ -22,8 +22,8 @@ WsdfLmMatcher::WsdfLmMatcher(const WsdfLmMatcherOptions& options)
 }
 
 ScanMatchResult WsdfLmMatcher::MatchLevel(int level, std::span<const Eigen::Vector2d> points_sensor,
-                                          const Pose2D& T_map_sensor_guess) const {
-  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess);
+                                          const Pose2D& T_map_sensor_guess, const MatchPrior* prior) const {
+  return matcher_.Match(levels_[static_cast<std::size_t>(level)], points_sensor, T_map_sensor_guess, prior);
 }
 
 double WsdfLmMatcher::LevelCost(int level, std::span<const Eigen::Vector2d> points_sensor,

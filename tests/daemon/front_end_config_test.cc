@@ -34,6 +34,8 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_NEAR(options.alternative_min_difference_rad, defaults.alternative_min_difference_rad, 1e-4);
   EXPECT_DOUBLE_EQ(options.odometry_prior_sigma_m, defaults.odometry_prior_sigma_m);
   EXPECT_NEAR(options.odometry_prior_sigma_rad, defaults.odometry_prior_sigma_rad, 1e-4);
+  EXPECT_DOUBLE_EQ(options.match_prior_translation_weight, defaults.match_prior_translation_weight);
+  EXPECT_DOUBLE_EQ(options.match_prior_rotation_weight, defaults.match_prior_rotation_weight);
   EXPECT_EQ(options.try_alternative_predictions, defaults.try_alternative_predictions);
   ASSERT_EQ(options.rotation_hypotheses_rad.size(), defaults.rotation_hypotheses_rad.size());
   for (std::size_t i = 0; i < defaults.rotation_hypotheses_rad.size(); ++i)

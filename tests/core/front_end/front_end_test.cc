@@ -163,9 +163,11 @@ TEST(FrontEnd, RotationHypothesesRecoverAHeadingErrorOfTheOdometry) {
   const FrontEndResult with = StepWithHeadingError(FrontEndOptions(), kTwelveDegrees);
   EXPECT_EQ(with.prediction, PredictionSource::kRotatedOdometry);
   EXPECT_LT(HeadingErrorDeg(with), 0.2);  // measured 0.06°
-  // The control: without the hypotheses the same step ends off (measured 0.96°).
+  // The control: without the hypotheses the same step ends off (measured 0.96°; 0.27° with the in-match
+  // odometry prior, which here holds the translation exactly, so the control leaves it out too).
   FrontEndOptions off;
   off.rotation_hypotheses_rad.clear();
+  off.match_prior_translation_weight = 0.0;
   const FrontEndResult without = StepWithHeadingError(off, kTwelveDegrees);
   EXPECT_EQ(without.prediction, PredictionSource::kOdometry);
   EXPECT_GT(HeadingErrorDeg(without), 0.5);
@@ -203,6 +205,12 @@ TEST(FrontEndOptions, RejectsANegativeOdometryPrior) {
   options.odometry_prior_sigma_m = 0.0;
   EXPECT_EQ(options.Validate(), "");
   options.odometry_prior_sigma_rad = 0.0;
+  EXPECT_NE(options.Validate(), "");
+  options.odometry_prior_sigma_rad = 0.1;
+  options.match_prior_translation_weight = -0.1;
+  EXPECT_NE(options.Validate(), "");
+  options.match_prior_translation_weight = 0.0;
+  options.match_prior_rotation_weight = -0.1;
   EXPECT_NE(options.Validate(), "");
 }
 

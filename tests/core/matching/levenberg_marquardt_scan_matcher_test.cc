@@ -1,5 +1,8 @@
 #include "core/matching/levenberg_marquardt_scan_matcher.h"
 
+#include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -105,6 +108,50 @@ TEST_F(LmInRoom, RobustLossAlsoConverges) {
   // Measured: 0.02 mm in x, 0.63 mm in y.
   EXPECT_NEAR(r.T_map_sensor.x(), query_truth_.x(), 0.002);
   EXPECT_NEAR(r.T_map_sensor.y(), query_truth_.y(), 0.002);
+}
+
+// A prior where the walls decide (the room) moves the match by millimetres (measured 1.6 mm for a prior
+// 14 cm off), and the result reports the scan's own cost.
+TEST_F(LmInRoom, AnOdometryPriorChangesLittleWhereTheWallsDecide) {
+  const Pose2D guess(query_truth_.x() + 0.1, query_truth_.y() - 0.1, query_truth_.yaw());
+  const MatchPrior prior{guess, 0.01, 0.0};
+  const ScanMatchResult free = matcher_->MatchLevels(query_.points_sensor, guess, matcher_->levels() - 1, 0);
+  const ScanMatchResult held =
+      matcher_->MatchLevels(query_.points_sensor, guess, matcher_->levels() - 1, 0, &prior);
+  EXPECT_LT((held.T_map_sensor.translation() - free.T_map_sensor.translation()).norm(), 3e-3);
+  EXPECT_LT((held.T_map_sensor.translation() - query_truth_.translation()).norm(), kXyTolerance);
+  EXPECT_NEAR(held.final_cost, free.final_cost, 0.05 * free.final_cost + 1e-6);
+  EXPECT_NEAR(held.covariance(0, 0), free.covariance(0, 0), 0.2 * free.covariance(0, 0));
+}
+
+// A corridor whose ends are out of range: nothing in the scan fixes the position along its axis. The walls
+// still decide across it; along it, the match with the prior goes to the prior (the odometry), the match
+// without it stays wherever it started. Measured: x 1.029 with the prior, 1.380 without; y 0.147 / 0.150.
+TEST(LevenbergMarquardtScanMatcher, AnOdometryPriorHoldsTheCorridorsAxis) {
+  testing::SyntheticWorld corridor;
+  corridor.AddPolygon({{-40, -1}, {40, -1}, {40, 1}, {-40, 1}});
+  WsdfLmMatcher matcher{WsdfLmMatcherOptions{}};
+  for (const double x : {-4.0, 0.0, 4.0}) {  // a map along 20 m of the corridor
+    const Pose2D T(x, 0.0, 0.0);
+    const FilteredScan scan =
+        FilterScan(corridor.Scan(T, 360, 2.0 * std::numbers::pi, 6.0), ScanFilterOptions{});
+    matcher.Insert(scan.points_sensor, scan.ranges_m, T);
+  }
+  const Pose2D truth(1.0, 0.15, 0.0);
+  const FilteredScan query =
+      FilterScan(corridor.Scan(truth, 360, 2.0 * std::numbers::pi, 6.0), ScanFilterOptions{});
+  const Pose2D odometry(1.0, 0.0, 0.0);  // right along the axis, 15 cm off across it
+  const Pose2D guess(1.4, 0.0, 0.0);     // a start 0.4 m off along the axis
+  const MatchPrior prior{odometry, 0.01, 0.0};
+  const ScanMatchResult held =
+      matcher.MatchLevels(query.points_sensor, guess, matcher.levels() - 1, 0, &prior);
+  const ScanMatchResult free = matcher.MatchLevels(query.points_sensor, guess, matcher.levels() - 1, 0);
+  std::printf("corridor: with prior x %.4f y %.4f, without x %.4f y %.4f\n", held.T_map_sensor.x(),
+              held.T_map_sensor.y(), free.T_map_sensor.x(), free.T_map_sensor.y());
+  EXPECT_NEAR(held.T_map_sensor.y(), truth.y(), 0.01);
+  EXPECT_NEAR(free.T_map_sensor.y(), truth.y(), 0.01);
+  EXPECT_NEAR(held.T_map_sensor.x(), odometry.x(), 0.06);
+  EXPECT_GT(std::abs(free.T_map_sensor.x() - odometry.x()), 0.2);
 }
 
 TEST(LevenbergMarquardtScanMatcher, EmptyMapIsTooFewPoints) {
