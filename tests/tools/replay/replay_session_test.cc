@@ -158,6 +158,7 @@ TEST_F(ReplaySessionTest, MergesBothStreamsInTimeOrderWithAbsoluteDeadlines) {
   std::string error;
   std::unique_ptr<ReplaySession> session = ReplaySession::Open(options_, &stop_, &error);
   ASSERT_TRUE(session) << error;
+  const auto started = std::chrono::steady_clock::now();
   EXPECT_EQ(session->Run(), "");
   const std::vector<Arrival> arrivals = receivers.Wait(5);
   ASSERT_EQ(arrivals.size(), 5u);
@@ -166,8 +167,10 @@ TEST_F(ReplaySessionTest, MergesBothStreamsInTimeOrderWithAbsoluteDeadlines) {
     EXPECT_EQ(arrivals[i].tag, i + 1);
     EXPECT_EQ(arrivals[i].socket, i % 2 == 0 ? 0 : 1);
   }
-  // Deadlines are never early: the last record went out no sooner than 200 ms after the first.
-  EXPECT_GE(arrivals.back().at - arrivals.front().at, std::chrono::milliseconds(195));
+  // Deadlines are never early: the last record's deadline is 200 ms after the first's, which is no earlier
+  // than the start, and a datagram arrives after it was sent. (Measured from the start, not from the first
+  // arrival: the first datagram's own receive delay shortened that interval to 194.9 ms on a loaded CI run.)
+  EXPECT_GE(arrivals.back().at - started, std::chrono::milliseconds(200));
   EXPECT_GE(session->stats().wall_seconds, 0.2);
   const ReplayTimeMap map = session->time_map();
   EXPECT_EQ(map.speed, 0.2);
