@@ -30,7 +30,7 @@ ScanMatchResult GaussNewtonScanMatcher::Match(const ScanResidualField& field,
   result.T_map_sensor = initial_T_map_sensor;
   ScanNormalEquations eq = BuildScanNormalEquations(field, points_sensor, initial_T_map_sensor, squared);
   result.initial_cost = eq.cost;
-  double prior_cost = prior != nullptr ? prior->AddTo(initial_T_map_sensor, &eq) : 0.0;
+  if (prior != nullptr) prior->AddTo(initial_T_map_sensor, &eq);
   result.termination = MatchTermination::kMaxIterations;
   if (eq.points_in_map < options_.min_points_in_map) {
     result.termination = MatchTermination::kTooFewPoints;
@@ -49,13 +49,10 @@ ScanMatchResult GaussNewtonScanMatcher::Match(const ScanResidualField& field,
     step.z() = std::clamp(step.z(), -options_.max_rotation_step_rad, options_.max_rotation_step_rad);
     result.T_map_sensor = ApplyStep(result.T_map_sensor, step);
     eq = BuildScanNormalEquations(field, points_sensor, result.T_map_sensor, squared);
-    prior_cost = prior != nullptr ? prior->AddTo(result.T_map_sensor, &eq) : 0.0;
+    if (prior != nullptr) prior->AddTo(result.T_map_sensor, &eq);
     if (step.norm() <= options_.step_tolerance) result.termination = MatchTermination::kStepTooSmall;
   }
-  if (prior != nullptr) {  // the scan's own cost and normal equations
-    eq.cost -= prior_cost;
-    eq.H.diagonal() -= prior->Weights(eq.points_in_map);
-  }
+  if (prior != nullptr) prior->RemoveFrom(result.T_map_sensor, &eq);  // the scan's own cost and equations
   result.final_cost = eq.cost;
   result.points_in_map = eq.points_in_map;
   result.covariance = CovarianceFromNormalEquations(eq.H, eq.cost, eq.points_in_map);

@@ -45,7 +45,7 @@ ScanMatchResult LevenbergMarquardtScanMatcher::Match(const ScanResidualField& fi
   ScanNormalEquations eq =
       BuildScanNormalEquations(field, points_sensor, initial_T_map_sensor, options_.loss);
   result.initial_cost = result.final_cost = eq.cost;
-  double prior_cost = prior != nullptr ? prior->AddTo(initial_T_map_sensor, &eq) : 0.0;
+  if (prior != nullptr) prior->AddTo(initial_T_map_sensor, &eq);
   result.points_in_map = eq.points_in_map;
   if (eq.points_in_map < options_.min_points_in_map) {
     result.termination = MatchTermination::kTooFewPoints;
@@ -68,13 +68,12 @@ ScanMatchResult LevenbergMarquardtScanMatcher::Match(const ScanResidualField& fi
     // ratio and, if the step is accepted, the next iteration.
     ScanNormalEquations candidate_eq =
         BuildScanNormalEquations(field, points_sensor, candidate, options_.loss);
-    const double candidate_prior_cost = prior != nullptr ? prior->AddTo(candidate, &candidate_eq) : 0.0;
+    if (prior != nullptr) prior->AddTo(candidate, &candidate_eq);
     const double predicted_decrease = 0.5 * step.dot(damping.mu() * step - eq.g);
     const double gain_ratio = (eq.cost - candidate_eq.cost) / predicted_decrease;
     if (predicted_decrease > 0.0 && gain_ratio > 0.0) {
       result.T_map_sensor = candidate;
       eq = std::move(candidate_eq);
-      prior_cost = candidate_prior_cost;
       damping.Accept(gain_ratio);
     } else {
       damping.Reject();
@@ -84,10 +83,7 @@ ScanMatchResult LevenbergMarquardtScanMatcher::Match(const ScanResidualField& fi
       }
     }
   }
-  if (prior != nullptr) {  // the scan's own cost and normal equations
-    eq.cost -= prior_cost;
-    eq.H.diagonal() -= prior->Weights(eq.points_in_map);
-  }
+  if (prior != nullptr) prior->RemoveFrom(result.T_map_sensor, &eq);  // the scan's own cost and equations
   result.final_cost = eq.cost;
   result.points_in_map = eq.points_in_map;
   result.covariance = CovarianceFromNormalEquations(eq.H, eq.cost, eq.points_in_map);

@@ -1,8 +1,6 @@
 #pragma once
 
-#include <cmath>
 #include <cstddef>
-#include <numbers>
 
 #include <Eigen/Core>
 
@@ -24,24 +22,30 @@ struct MatchPrior {
   double rotation_weight = 0.0;     ///< w_θ, per point and rad².
 
   Eigen::Vector3d Delta(const Pose2D& T_map_sensor_at) const {
-    const double yaw = T_map_sensor_at.yaw() - T_map_sensor.yaw();
     return Eigen::Vector3d(T_map_sensor_at.x() - T_map_sensor.x(), T_map_sensor_at.y() - T_map_sensor.y(),
-                           std::remainder(yaw, 2.0 * std::numbers::pi));
+                           NormalizeAngle(T_map_sensor_at.yaw() - T_map_sensor.yaw()));
   }
   Eigen::Vector3d Weights(std::size_t points) const {
     const auto n = static_cast<double>(points);
     return Eigen::Vector3d(n * translation_weight, n * translation_weight, n * rotation_weight);
   }
   /// Adds the prior's cost, gradient and Hessian at `T_map_sensor_at` to `eq` (the matchers' steps are
-  /// additive in x, y, θ, so ∂Δ/∂step = I); returns the prior's cost.
-  double AddTo(const Pose2D& T_map_sensor_at, ScanNormalEquations* eq) const {
+  /// additive in x, y, θ, so ∂Δ/∂step = I).
+  void AddTo(const Pose2D& T_map_sensor_at, ScanNormalEquations* eq) const {
+    Apply(T_map_sensor_at, 1.0, eq);
+  }
+  /// Takes what AddTo() added at the same pose out of `eq` again: the scan's own cost and normal equations,
+  /// for the match result.
+  void RemoveFrom(const Pose2D& T_map_sensor_at, ScanNormalEquations* eq) const {
+    Apply(T_map_sensor_at, -1.0, eq);
+  }
+  /// AddTo() (sign +1) and RemoveFrom() (sign −1).
+  void Apply(const Pose2D& T_map_sensor_at, double sign, ScanNormalEquations* eq) const {
     const Eigen::Vector3d w = Weights(eq->points_in_map);
     const Eigen::Vector3d delta = Delta(T_map_sensor_at);
-    const double cost = 0.5 * delta.dot(w.cwiseProduct(delta));
-    eq->cost += cost;
-    eq->g += w.cwiseProduct(delta);
-    eq->H.diagonal() += w;
-    return cost;
+    eq->cost += sign * 0.5 * delta.dot(w.cwiseProduct(delta));
+    eq->g += sign * w.cwiseProduct(delta);
+    eq->H.diagonal() += sign * w;
   }
 };
 

@@ -195,12 +195,7 @@ void SlamBackEnd::RunPendingSearches() {
       continue;
     }
     ++stats_.loop_closures_accepted;
-    const Submap& submap = *finished_[search.finished_index].submap;
-    graph_->AddSubmapConstraint(
-        ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap.id())]),
-        ScanNode(nodes_[search.node_index].id), *search.T_submap_base,
-        SqrtInformationFromSigmas(options_.loop_closure_sigma_m, options_.loop_closure_sigma_m,
-                                  options_.loop_closure_sigma_rad));
+    AddLoopClosure(search.node_index, finished_[search.finished_index].submap->id(), *search.T_submap_base);
   }
   for (const std::size_t node_index : pending_searches_) ReleasePoints(node_index);
   pending_searches_.clear();
@@ -239,6 +234,10 @@ void SlamBackEnd::ExportState(SlamState* state) const {
 }
 
 void SlamBackEnd::AddLoopClosureForTesting(std::size_t node, int submap_id, const Pose2D& T_submap_base) {
+  AddLoopClosure(node, submap_id, T_submap_base);
+}
+
+void SlamBackEnd::AddLoopClosure(std::size_t node, int submap_id, const Pose2D& T_submap_base) {
   graph_->AddSubmapConstraint(
       ConstraintKind::kLoopClosure, SubmapNode(submap_nodes_[static_cast<std::size_t>(submap_id)]),
       ScanNode(nodes_[node].id), T_submap_base,

@@ -199,6 +199,9 @@ class SlamBackEnd {
   void RunPendingSearches();
   /// Branch and bound plus refinement for one search; const (it may run on any thread).
   std::optional<Pose2D> MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate) const;
+  /// A loop-closure constraint of node `node` (index into nodes_) to submap `submap_id`, with the closures'
+  /// standard deviations.
+  void AddLoopClosure(std::size_t node, int submap_id, const Pose2D& T_submap_base);
   void ReleasePoints(std::size_t node_index);
   void Optimize();
 
