@@ -83,6 +83,13 @@ TEST(FrontEndConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
               ElementsAre("front_end: wsdf.resolution_m must be > 0"));
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wsdf_lm: {lm: {loss: {kind: l1}}}"), &options),
               ElementsAre("front_end.wsdf_lm.lm.loss.kind: expected none, huber or cauchy"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_translation_weight: -0.01"), &options),
+              ElementsAre("front_end: match_prior_translation_weight and match_prior_rotation_weight must be "
+                          ">= 0"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_weight: [1]"), &options),
+              ElementsAre(::testing::HasSubstr("front_end.match_prior_rotation_weight")));
 }
 
 TEST(FrontEndConfig, FileErrorsNameTheFile) {

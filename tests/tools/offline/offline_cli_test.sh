@@ -51,6 +51,12 @@ expect 105 "--frontend: gmapping not in" \
 expect 105 "File does not exist: $tmp/missing.clf" \
   "$offline" "$tmp/missing.clf" --trajectory "$tmp/run/x.tum" --map "$tmp/run/x"
 nothing_in "$tmp/run"
+# --threads outside 1..64 and not a number.
+expect 105 "--threads: Value 0 not in range 1 to 64" \
+  "$offline" "$data/carmen/mit-csail.clf" --slam --threads 0 --trajectory "$tmp/run/x.tum" --map "$tmp/run/x"
+expect 105 "--threads" \
+  "$offline" "$data/carmen/mit-csail.clf" --slam --threads two --trajectory "$tmp/run/x.tum" --map "$tmp/run/x"
+nothing_in "$tmp/run"
 
 # Outputs that cannot be written fail before the run, with exit 1, and leave nothing: the first output in a
 # missing directory, the second (the map, after the trajectory), the last (the summary), and a directory.
