@@ -59,7 +59,9 @@ front_end:
       step_tolerance: 1.0e-6
       min_points_in_map: 20
 slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; docs/BENCHMARKS.md §9)
-  scans_per_submap: 120        # inserted scans per submap; two active submaps overlap by half
+  scans_per_submap: 120        # a submap holds at least this many inserted scans ...
+  submap_min_path_length_m: 0.0  # ... and this much path (0: scans alone; BENCHMARKS §9.5); two active submaps overlap by half
+  max_scans_per_submap: 600    # ... but finishes at this many scans whatever its path (a robot standing still)
   pose_graph:                  # constraint standard deviations (information = 1/σ²)
     intra_submap_sigma_m: 0.03      # scan -> submap, from the front-end's match
     intra_submap_sigma_deg: 0.401

@@ -31,6 +31,13 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
   YamlFields fields(slam, "slam", &errors);
   fields.Read("scans_per_submap", &options->default_scans_per_submap);
   if (options->default_scans_per_submap < 2) fields.Error("scans_per_submap", "must be >= 2");
+  fields.Read("submap_min_path_length_m", &options->default_submap_min_path_length_m);
+  if (!(options->default_submap_min_path_length_m >= 0.0))
+    fields.Error("submap_min_path_length_m", "must be >= 0");
+  fields.Read("max_scans_per_submap", &options->default_max_scans_per_submap);
+  if (options->default_submap_min_path_length_m > 0.0 &&
+      options->default_max_scans_per_submap < options->default_scans_per_submap)
+    fields.Error("max_scans_per_submap", "must be >= scans_per_submap");
   SlamBackEndOptions& b = options->back_end;
   YamlFields graph = fields.Child("pose_graph");
   graph.Read("intra_submap_sigma_m", &b.intra_submap_sigma_m);

@@ -9,13 +9,20 @@ namespace wsdf {
 
 std::string SlamSystemOptions::Validate() const {
   if (default_scans_per_submap < 2) return "default_scans_per_submap must be >= 2";
+  if (!(default_submap_min_path_length_m >= 0.0)) return "default_submap_min_path_length_m must be >= 0";
+  if (default_submap_min_path_length_m > 0.0 && default_max_scans_per_submap < default_scans_per_submap)
+    return "default_max_scans_per_submap must be >= default_scans_per_submap";
   if (std::string error = front_end.Validate(); !error.empty()) return error;
   return back_end.Validate();
 }
 
 FrontEndOptions SlamSystem::WithSubmaps(const SlamSystemOptions& options) {
   FrontEndOptions front_end = options.front_end;
-  if (!front_end.submaps.enabled()) front_end.submaps.scans_per_submap = options.default_scans_per_submap;
+  if (!front_end.submaps.enabled()) {
+    front_end.submaps.scans_per_submap = options.default_scans_per_submap;
+    front_end.submaps.min_path_length_m = options.default_submap_min_path_length_m;
+    front_end.submaps.max_scans_per_submap = options.default_max_scans_per_submap;
+  }
   return front_end;
 }
 

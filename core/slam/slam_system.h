@@ -16,8 +16,13 @@ struct SlamSystemOptions {
   /// The front-end; its submaps are forced on (scans_per_submap below when the front-end's is 0).
   FrontEndOptions front_end;
   SlamBackEndOptions back_end;
-  /// Chosen on intel (ATE 9.9 m with 60, 7.4 m with 120); see docs/BENCHMARKS.md.
+  /// Each submap holds at least this many scans and this much path (SubmapOptions), up to the cap. 120 scans
+  /// were chosen on intel (ATE 9.9 m with 60, 7.4 m with 120). A path of 40-70 m with 30 scans is better on
+  /// the drifting logs but not yet the default (the daemon's first minute finishes no submap, and CSAIL
+  /// relocalisation makes one wrong match): docs/BENCHMARKS.md §9.5.
   int default_scans_per_submap = 120;
+  double default_submap_min_path_length_m = 0.0;
+  int default_max_scans_per_submap = 600;
 
   std::string Validate() const;
 };
@@ -54,7 +59,7 @@ class SlamSystem {
   const SlamBackEnd& back_end() const { return back_end_; }
   SlamBackEnd& mutable_back_end() { return back_end_; }
 
-  /// The front-end options with submaps on (default_scans_per_submap when the front-end's are off); the
+  /// The front-end options with submaps on (the default_* submap options when the front-end's are off); the
   /// daemon builds its front-end with them too.
   static FrontEndOptions WithSubmaps(const SlamSystemOptions& options);
   /// The pose-graph node of a scan the front-end inserted (`result.inserted`): its stamp, local pose,

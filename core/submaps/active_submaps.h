@@ -21,6 +21,14 @@ struct SubmapOptions {
   /// it. The front-end matches against the older (fuller) one. 0 disables submaps (one map that grows
   /// forever: the front-end-only mode).
   int scans_per_submap = 0;
+  /// With this > 0 a submap also needs this much path (the distance between its scans' positions, summed)
+  /// before it finishes, and half of it before the next one starts: where scans come densely (a slow robot,
+  /// a short motion filter) a submap still spans enough of the world that the front-end does not drift
+  /// from one submap switch to the next. 0: scans alone decide.
+  double min_path_length_m = 0.0;
+  /// ... but a submap finishes at this many scans whatever its path (a robot that stands still keeps
+  /// inserting on the motion filter's time limit). Used only with min_path_length_m > 0; >= scans_per_submap.
+  int max_scans_per_submap = 600;
   /// The occupancy grid kept per submap for branch-and-bound loop closure.
   OccupancyGridOptions grid;
 
@@ -56,6 +64,9 @@ class ActiveSubmaps {
  private:
   SubmapOptions options_;
   MatcherFactory make_matcher_;
+  // Whether `submap` holds 1/divisor of a submap's scans and path (1: finish it; 2: start the next one).
+  bool Holds(const Submap& submap, int divisor) const;
+
   std::vector<std::shared_ptr<Submap>> submaps_;  // oldest first, at most two
   int next_id_ = 0;
 };

@@ -27,6 +27,8 @@ void Submap::Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<co
   matcher_->Insert(points_sensor, ranges_m, T_local_sensor);
   TransformPoints(points_sensor, T_local_sensor, &points_local_);
   grid_.Insert(points_local_, T_local_sensor.translation());
+  if (num_scans_ > 0) path_length_m_ += (T_local_sensor.translation() - last_position_local_).norm();
+  last_position_local_ = T_local_sensor.translation();
   ++num_scans_;
 }
 

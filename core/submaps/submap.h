@@ -32,6 +32,8 @@ class Submap {
   const ScanToMapMatcher& matcher() const { return *matcher_; }
   const OccupancyGrid& grid() const { return grid_; }
   std::size_t num_scans() const { return num_scans_; }
+  /// The distance between consecutive inserted scans' positions, summed (0 for a restored submap).
+  double path_length_m() const { return path_length_m_; }
   bool finished() const { return finished_; }
 
   /// Inserts sensor-frame points seen from `T_local_sensor` into the pyramid and the grid. Asserts that the
@@ -49,6 +51,8 @@ class Submap {
   std::unique_ptr<ScanToMapMatcher> matcher_;
   OccupancyGrid grid_;
   std::size_t num_scans_ = 0;
+  double path_length_m_ = 0.0;
+  Eigen::Vector2d last_position_local_ = Eigen::Vector2d::Zero();
   bool finished_ = false;
   std::vector<Eigen::Vector2d> points_local_;  // scratch
 };

@@ -316,6 +316,8 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", resolution_m: " << c.front_end.wsdf_lm.map.resolution_m << "}\n";
   const SlamBackEndOptions& b = c.slam.back_end;
   out << "slam: {scans_per_submap: " << c.slam.default_scans_per_submap
+      << ", submap_min_path_length_m: " << c.slam.default_submap_min_path_length_m
+      << ", max_scans_per_submap: " << c.slam.default_max_scans_per_submap
       << ", pose_graph: {intra_submap_sigma_m: " << b.intra_submap_sigma_m
       << ", loop_closure_sigma_m: " << b.loop_closure_sigma_m
       << ", loop_closure_loss_scale: " << b.loop_closure_loss_scale

@@ -18,6 +18,8 @@ constexpr double kDegTolerance = 1e-5;  // radians: the file's degrees have thre
 TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   SlamSystemOptions options;
   options.default_scans_per_submap = 7;  // the file must set them back
+  options.default_submap_min_path_length_m = 3.0;
+  options.default_max_scans_per_submap = 9;
   options.back_end.loop_closure.min_score = 0.9;
   options.back_end.odometry_sigma_rad_per_m = 1.0;
   options.back_end.loop_closure_loss = LoopClosureLoss::kCauchy;
@@ -28,6 +30,8 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   const SlamSystemOptions d;
   const SlamBackEndOptions& b = options.back_end;
   EXPECT_EQ(options.default_scans_per_submap, d.default_scans_per_submap);
+  EXPECT_DOUBLE_EQ(options.default_submap_min_path_length_m, d.default_submap_min_path_length_m);
+  EXPECT_EQ(options.default_max_scans_per_submap, d.default_max_scans_per_submap);
   EXPECT_DOUBLE_EQ(b.intra_submap_sigma_m, d.back_end.intra_submap_sigma_m);
   EXPECT_NEAR(b.intra_submap_sigma_rad, d.back_end.intra_submap_sigma_rad, kDegTolerance);
   EXPECT_DOUBLE_EQ(b.loop_closure_sigma_m, d.back_end.loop_closure_sigma_m);
@@ -96,6 +100,11 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   EXPECT_THAT(read("pose_graph: {loop_closure_max_residual_sigmas: -1}"),
               ElementsAre("slam: loop_closure_max_residual_sigmas must be >= 0"));
   EXPECT_THAT(read("scans_per_submap: 1"), ElementsAre("slam.scans_per_submap: must be >= 2"));
+  EXPECT_THAT(read("submap_min_path_length_m: -5"),
+              ElementsAre("slam.submap_min_path_length_m: must be >= 0"));
+  EXPECT_THAT(read("{submap_min_path_length_m: 40, scans_per_submap: 50, max_scans_per_submap: 49}"),
+              ElementsAre("slam.max_scans_per_submap: must be >= scans_per_submap"));
+  EXPECT_THAT(read("submap_min_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_min_path_length_m")));
   EXPECT_THAT(read("loop_closure: {voxel_filter: {min_num_points: -3}}"),
               ElementsAre("slam.loop_closure.voxel_filter.min_num_points: must be >= 0"));
   EXPECT_THAT(read("pose_graph: {odometry_sigma_m: 0}"), ElementsAre("slam: constraint sigmas must be > 0"));

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/front_end/front_end.h"
+#include "core/slam/slam_system.h"
 
 namespace wsdf {
 namespace {
@@ -48,9 +49,7 @@ ReferenceRun BuildReferenceRun(const carmen::CarmenLog& log, const SlamSystemOpt
   }
   std::vector<std::shared_ptr<const Submap>> first_half_submaps;
   if (!slam) {
-    FrontEndOptions front_end = options.front_end;
-    if (!front_end.submaps.enabled()) front_end.submaps.scans_per_submap = options.default_scans_per_submap;
-    FrontEnd fe(front_end);
+    FrontEnd fe(SlamSystem::WithSubmaps(options));
     for (std::size_t i = 0; i < total; ++i) {
       const std::optional<FrontEndResult> r = fe.AddScan(log.scans[i].scan, log.scans[i].odometry_pose);
       if (!r.has_value()) continue;

@@ -13,6 +13,7 @@ inline SlamSystemOptions SyntheticSlamOptions(FrontEndKind kind) {
   SlamSystemOptions options;
   options.front_end.kind = kind;
   options.default_scans_per_submap = 20;
+  options.default_submap_min_path_length_m = 0.0;  // the small world: scans alone cut its submaps
   options.back_end.optimize_every_n_nodes = 10;
   options.back_end.min_loop_node_separation = 20;
   options.back_end.loop_closure.window_x_m = 1.0;

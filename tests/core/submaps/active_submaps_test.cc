@@ -78,6 +78,74 @@ TEST_F(ActiveSubmapsTest, FinishedSubmapIsNeverWrittenAgain) {
   EXPECT_NE(submaps_->matching_map(), &first->matcher());
 }
 
+// Scans along x, `step_m` apart, into submaps with `options`; the number of scans in each finished submap and
+// the scan index at which each submap started.
+struct SubmapCuts {
+  std::vector<std::size_t> finished_scans;
+  std::vector<int> started_at;
+};
+
+SubmapCuts CutsAlongX(const SubmapOptions& options, double step_m, int scans) {
+  const auto world = testing::SyntheticWorld::Room();
+  ActiveSubmaps submaps(options, [] { return std::make_unique<WsdfLmMatcher>(WsdfLmMatcherOptions{}); });
+  SubmapCuts cuts;
+  for (int i = 0; i < scans; ++i) {
+    const Pose2D T_local_sensor(-1.0 + step_m * i, 0.0, 0.0);
+    const FilteredScan scan = FilterScan(world.Scan(T_local_sensor), ScanFilterOptions{});
+    const int before = submaps.num_submaps_created();
+    const SubmapInsertion insertion = submaps.Insert(scan.points_sensor, scan.ranges_m, T_local_sensor);
+    if (submaps.num_submaps_created() > before) cuts.started_at.push_back(i);
+    if (insertion.finished) cuts.finished_scans.push_back(insertion.finished->num_scans());
+  }
+  return cuts;
+}
+
+TEST(SubmapOptions, RejectsANegativePathAndACapBelowTheScans) {
+  SubmapOptions options;
+  options.scans_per_submap = 6;
+  EXPECT_EQ(options.Validate(), "");
+  options.min_path_length_m = -1.0;
+  EXPECT_NE(options.Validate(), "");
+  options.min_path_length_m = 2.0;
+  options.max_scans_per_submap = 5;
+  EXPECT_NE(options.Validate(), "");
+  options.max_scans_per_submap = 6;
+  EXPECT_EQ(options.Validate(), "");
+}
+
+TEST(ActiveSubmapsByPath, DenseScansMakeSubmapsThatSpanTheMinimumPath) {
+  SubmapOptions options;
+  options.scans_per_submap = 6;
+  options.min_path_length_m = 2.0;
+  // 0.125 m apart (exact in binary): n scans span 0.125·(n − 1) m. A submap finishes with 17 scans (2.0 m),
+  // and the next starts once the newer one holds 9 (1.0 m), not 3 as the count alone would have it.
+  const SubmapCuts cuts = CutsAlongX(options, 0.125, 60);
+  EXPECT_EQ(cuts.started_at, (std::vector<int>{0, 9, 18, 27, 36, 45, 54}));
+  EXPECT_EQ(cuts.finished_scans, (std::vector<std::size_t>(5, 17)));
+}
+
+TEST(ActiveSubmapsByPath, SparseScansFinishByTheScanCountAsWithoutAPath) {
+  SubmapOptions by_scans;
+  by_scans.scans_per_submap = 6;
+  SubmapOptions by_path = by_scans;
+  by_path.min_path_length_m = 2.0;
+  // 0.5 m apart: 6 scans already span 2.5 m, so the count decides alone.
+  const SubmapCuts with_path = CutsAlongX(by_path, 0.5, 15);
+  EXPECT_EQ(with_path.started_at, CutsAlongX(by_scans, 0.5, 15).started_at);
+  EXPECT_EQ(with_path.finished_scans, (std::vector<std::size_t>{6, 6, 6, 6}));
+}
+
+TEST(ActiveSubmapsByPath, ARobotStandingStillFinishesSubmapsAtTheCap) {
+  SubmapOptions options;
+  options.scans_per_submap = 6;
+  options.min_path_length_m = 2.0;
+  options.max_scans_per_submap = 10;
+  // No path at all: the cap of 10 finishes each submap, and the next starts at half of it.
+  const SubmapCuts cuts = CutsAlongX(options, 0.0, 26);
+  EXPECT_EQ(cuts.started_at, (std::vector<int>{0, 5, 10, 15, 20, 25}));
+  EXPECT_EQ(cuts.finished_scans, (std::vector<std::size_t>{10, 10, 10, 10}));
+}
+
 TEST(FrontEndWithSubmaps, TracksAndReportsFinishedSubmaps) {
   const auto world = testing::SyntheticWorld::Room();
   FrontEndOptions options;
