@@ -83,6 +83,7 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.ReadDegrees("odometry_prior_sigma_deg", &options->odometry_prior_sigma_rad);
   fields.Read("match_prior_translation_weight", &options->match_prior_translation_weight);
   fields.Read("match_prior_rotation_weight", &options->match_prior_rotation_weight);
+  fields.Read("match_prior_rotation_falloff_m", &options->match_prior_rotation_falloff_m);
   fields.ReadDegrees("rotation_hypotheses_deg", &options->rotation_hypotheses_rad);
   fields.Read("rotation_hypotheses_min_motion_m", &options->rotation_hypotheses_min_motion_m);
   fields.ReadDegrees("rotation_hypotheses_min_motion_deg", &options->rotation_hypotheses_min_motion_rad);

@@ -53,6 +53,7 @@ std::string FrontEndOptions::Validate() const {
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   if (!(match_prior_translation_weight >= 0.0) || !(match_prior_rotation_weight >= 0.0))
     return "match_prior_translation_weight and match_prior_rotation_weight must be >= 0";
+  if (!(match_prior_rotation_falloff_m >= 0.0)) return "match_prior_rotation_falloff_m must be >= 0";
   if (!(odometry_prior_sigma_m >= 0.0) || !(odometry_prior_sigma_rad > 0.0))
     return "odometry_prior_sigma_m must be >= 0 and odometry_prior_sigma_rad > 0";
   for (const double angle_rad : rotation_hypotheses_rad) {
@@ -62,6 +63,12 @@ std::string FrontEndOptions::Validate() const {
   if (!(rotation_hypotheses_min_motion_m >= 0.0) || !(rotation_hypotheses_min_motion_rad >= 0.0))
     return "rotation_hypotheses_min_motion_m/rad must be >= 0";
   return {};
+}
+
+double FrontEndOptions::MatchPriorRotationWeight(double odometry_step_m) const {
+  if (!(match_prior_rotation_falloff_m > 0.0)) return match_prior_rotation_weight;
+  const double growth = 1.0 + odometry_step_m / match_prior_rotation_falloff_m;
+  return match_prior_rotation_weight / (growth * growth);
 }
 
 FrontEnd::FrontEnd(const FrontEndOptions& options)
@@ -198,8 +205,9 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     std::optional<MatchPrior> prior;
     if (predictions.front().source == PredictionSource::kOdometry &&
         (options_.match_prior_translation_weight > 0.0 || options_.match_prior_rotation_weight > 0.0)) {
+      const double step_m = (last_T_odom_base_->inverse() * *T_odom_base).translation().norm();
       prior = MatchPrior{predictions.front().T_map_base * options_.T_base_sensor,
-                         options_.match_prior_translation_weight, options_.match_prior_rotation_weight};
+                         options_.match_prior_translation_weight, options_.MatchPriorRotationWeight(step_m)};
     }
     const MatchPrior* match_prior = prior.has_value() ? &*prior : nullptr;
     std::size_t best = 0;

@@ -56,6 +56,12 @@ struct FrontEndOptions {
   /// 8 → 17); rotation is left to the geometry and the rotation hypotheses below.
   double match_prior_translation_weight = 0.01;
   double match_prior_rotation_weight = 0.0;
+  /// With this > 0 the rotation weight is for a scan that did not move, and falls as the odometry's heading
+  /// error grows with the step: w_θ / (1 + |Δt|/this)², |Δt| the odometry's translation since the previous
+  /// scan. 0: the same weight for every step.
+  double match_prior_rotation_falloff_m = 0.0;
+  /// match_prior_rotation_weight after the falloff, for an odometry step of `odometry_step_m`.
+  double MatchPriorRotationWeight(double odometry_step_m) const;
   /// With odometry, also match from the odometry prediction turned by ± each of these angles about the base
   /// frame, when the odometry increment since the previous scan is at least
   /// `rotation_hypotheses_min_motion_m` or `rotation_hypotheses_min_motion_rad` (the heading error of wheel

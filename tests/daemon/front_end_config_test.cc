@@ -36,6 +36,7 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_NEAR(options.odometry_prior_sigma_rad, defaults.odometry_prior_sigma_rad, 1e-4);
   EXPECT_DOUBLE_EQ(options.match_prior_translation_weight, defaults.match_prior_translation_weight);
   EXPECT_DOUBLE_EQ(options.match_prior_rotation_weight, defaults.match_prior_rotation_weight);
+  EXPECT_DOUBLE_EQ(options.match_prior_rotation_falloff_m, defaults.match_prior_rotation_falloff_m);
   EXPECT_EQ(options.try_alternative_predictions, defaults.try_alternative_predictions);
   ASSERT_EQ(options.rotation_hypotheses_rad.size(), defaults.rotation_hypotheses_rad.size());
   for (std::size_t i = 0; i < defaults.rotation_hypotheses_rad.size(); ++i)
@@ -90,6 +91,9 @@ TEST(FrontEndConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   options = FrontEndOptions{};
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_weight: [1]"), &options),
               ElementsAre(::testing::HasSubstr("front_end.match_prior_rotation_weight")));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_falloff_m: -0.1"), &options),
+              ElementsAre("front_end: match_prior_rotation_falloff_m must be >= 0"));
 }
 
 TEST(FrontEndConfig, FileErrorsNameTheFile) {

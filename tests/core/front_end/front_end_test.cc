@@ -46,6 +46,20 @@ class FrontEndDrive : public ::testing::TestWithParam<FrontEndKind> {
 // with / without odometry; GCC 12 Release), bounded at ~2.7x so that a regression shows.
 double WorstErrorBound(FrontEndKind kind) { return kind == FrontEndKind::kWsdfLm ? 0.020 : 0.060; }
 
+TEST(FrontEndOptions, TheRotationPriorFallsWithTheOdometryStep) {
+  FrontEndOptions options;
+  options.match_prior_rotation_weight = 0.1;
+  EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(0.0), 0.1);  // no falloff: one weight for every step
+  EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(2.0), 0.1);
+  options.match_prior_rotation_falloff_m = 0.1;
+  EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(0.0), 0.1);
+  EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(0.1), 0.1 / 4.0);
+  EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(0.9), 0.1 / 100.0);
+  EXPECT_EQ(options.Validate(), "");
+  options.match_prior_rotation_falloff_m = -0.1;
+  EXPECT_EQ(options.Validate(), "match_prior_rotation_falloff_m must be >= 0");
+}
+
 TEST_P(FrontEndDrive, TracksWithBiasedOdometry) {
   FrontEndOptions options;
   options.kind = GetParam();
