@@ -9,10 +9,8 @@ namespace wsdf {
 
 std::string SlamSystemOptions::Validate() const {
   if (default_scans_per_submap < 2) return "default_scans_per_submap must be >= 2";
-  if (!(default_submap_min_path_length_m >= 0.0)) return "default_submap_min_path_length_m must be >= 0";
-  if (default_submap_min_path_length_m > 0.0 && default_max_scans_per_submap < default_scans_per_submap)
-    return "default_max_scans_per_submap must be >= default_scans_per_submap";
-  if (std::string error = front_end.Validate(); !error.empty()) return error;
+  // The front-end as the system builds it, so that SubmapOptions::Validate() judges the default_* values.
+  if (std::string error = SlamSystem::WithSubmaps(*this).Validate(); !error.empty()) return error;
   return back_end.Validate();
 }
 

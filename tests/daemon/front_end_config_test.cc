@@ -94,6 +94,9 @@ TEST(FrontEndConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   options = FrontEndOptions{};
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_falloff_m: -0.1"), &options),
               ElementsAre("front_end: match_prior_rotation_falloff_m must be >= 0"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_falloff_m: far"), &options),
+              ElementsAre(::testing::HasSubstr("front_end.match_prior_rotation_falloff_m")));
 }
 
 TEST(FrontEndConfig, FileErrorsNameTheFile) {

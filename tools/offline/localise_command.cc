@@ -68,9 +68,9 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
     return 2;
   }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
-  FrontEndOptions expected = configured;  // what --slam would have built with this configuration
-  if (!expected.submaps.enabled())
-    expected.submaps.scans_per_submap = SlamSystemOptions{}.default_scans_per_submap;
+  SlamSystemOptions built;  // what --slam would have built with this configuration
+  built.front_end = configured;
+  const FrontEndOptions expected = SlamSystem::WithSubmaps(built);
   if (const std::string difference = MapShapeDifference(expected, map.front_end); !difference.empty())
     std::fprintf(stderr, "wsdf-offline: the map imposes its own shape (configured vs saved: %s)\n",
                  difference.c_str());
