@@ -301,9 +301,12 @@ bool Vocabulary::Parse(std::string_view bytes, Vocabulary* vocabulary, std::stri
     node.word = GetU32(q + 40);
     const std::uint32_t idf_bits = GetU32(q + 44);
     std::memcpy(&node.idf, &idf_bits, 4);
+    // In 64 bits: num_nodes - num_children would wrap for a node with more children than the file has
+    // nodes (found by vocabulary_fuzzer), and first_child + num_children could wrap too.
+    const std::uint64_t children_end =
+        static_cast<std::uint64_t>(node.first_child) + static_cast<std::uint64_t>(node.num_children);
     if (node.num_children > branching ||
-        (node.num_children > 0 &&
-         (node.first_child <= n || node.first_child > num_nodes - node.num_children)))
+        (node.num_children > 0 && (node.first_child <= n || children_end > num_nodes)))
       return Fail(error,
                   std::string("vocabulary node ").append(std::to_string(n)).append(" has invalid children"));
     if (node.num_children == 0 && n != 0) {

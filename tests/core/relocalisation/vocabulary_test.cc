@@ -89,20 +89,43 @@ TEST(Vocabulary, RefusesCorruptBytes) {
   EXPECT_TRUE(parsed.empty()) << "a refused file leaves the output untouched";
 }
 
+// Writes a valid CRC-32 over everything but the last four bytes, so that the checks behind it are reached.
+void PatchCrc(std::string* bytes) {
+  const std::size_t body = bytes->size() - 4;
+  const auto crc = static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(bytes->data()), static_cast<uInt>(body)));
+  for (std::size_t i = 0; i < 4; ++i) (*bytes)[body + i] = static_cast<char>((crc >> (8 * i)) & 0xffu);
+}
+
 TEST(Vocabulary, RefusesNodesOutsideTheTree) {
   // Found by vocabulary_fuzzer: a root without children beside leaves that no node points to parsed, and
   // WordOf() then returned the root's unchecked word (out of range). Every node must be reachable.
   std::string bytes = SmallVocabulary(3).Serialize();
   constexpr std::size_t kHeaderBytes = 28, kRootChildren = kHeaderBytes + 36;
   for (std::size_t i = 0; i < 4; ++i) bytes[kRootChildren + i] = 0;  // root.num_children = 0
-  const std::size_t body = bytes.size() - 4;
-  const auto crc = static_cast<std::uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(body)));
-  for (std::size_t i = 0; i < 4; ++i) bytes[body + i] = static_cast<char>((crc >> (8 * i)) & 0xffu);
+  PatchCrc(&bytes);
   Vocabulary parsed;
   std::string error;
   EXPECT_FALSE(Vocabulary::Parse(bytes, &parsed, &error));
   EXPECT_NE(error.find("not in the tree"), std::string::npos) << error;
+  EXPECT_TRUE(parsed.empty());
+}
+
+TEST(Vocabulary, RefusesANodeWithMoreChildrenThanTheFileHasNodes) {
+  // Found by vocabulary_fuzzer in CI: one node (the root) claiming ten children starting at node 1.
+  // num_nodes - num_children wrapped around in 32 bits, the bound passed, and the parent count wrote past
+  // its end.
+  std::string bytes(
+      "\x57\x53\x44\x46\x56\x4f\x43\x0a\x01\x00\x00\x00\x0a\x00\x00\x00\x03\x00\x00\x00\x01\x00\x00\x00"
+      "\x00\x00\x00\x00\x57\x53\x01\x00\x0a\x00\x00\x00\xa1\x8b\x0c\x34\xde\x77\x77\x77\x77\x77\x77\x77"
+      "\x77\x77\x77\x77\xe7\x53\x44\x46\x56\x4f\x43\x0a\x01\x00\x00\x00\x0a\x00\x00\x00\x03\x00\x00\x00"
+      "\x00\x00\x00\x00\x2d\x00\xad\x80",
+      80);
+  PatchCrc(&bytes);
+  Vocabulary parsed;
+  std::string error;
+  EXPECT_FALSE(Vocabulary::Parse(bytes, &parsed, &error));
+  EXPECT_NE(error.find("invalid children"), std::string::npos) << error;
   EXPECT_TRUE(parsed.empty());
 }
 
