@@ -22,12 +22,12 @@ void Accumulate(const ScanFilterStats& scan, ScanFilterStats* total) {
   total->too_long += scan.too_long;
 }
 
-std::unique_ptr<ScanToMapMatcher> MakeMatcher(const FrontEndOptions& options) {
+}  // namespace
+
+std::unique_ptr<ScanToMapMatcher> FrontEnd::MakeMatcher(const FrontEndOptions& options) {
   if (options.kind == FrontEndKind::kHectorGn) return std::make_unique<HectorGnMatcher>(options.hector_gn);
   return std::make_unique<WsdfLmMatcher>(options.wsdf_lm);
 }
-
-}  // namespace
 
 std::string_view ToString(FrontEndKind kind) {
   return kind == FrontEndKind::kHectorGn ? "hector-gn" : "wsdf-lm";

@@ -134,6 +134,9 @@ class FrontEnd {
   std::size_t MemoryBytes() const;
   const FrontEndOptions& options() const { return options_; }
 
+  /// An empty map of the kind and options `options` match against (each of its submaps has one).
+  static std::unique_ptr<ScanToMapMatcher> MakeMatcher(const FrontEndOptions& options);
+
  private:
   struct Prediction {
     Pose2D T_map_base;

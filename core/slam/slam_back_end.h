@@ -93,6 +93,9 @@ struct SlamNode {
   std::optional<Pose2D> T_odom_base;  ///< Odometry at the scan, if any.
   Pose2D T_base_sensor;
   std::vector<Eigen::Vector2d> points_sensor;  ///< The filtered scan, for loop-closure matching.
+  /// The filtered scan's measured ranges (one per point), as the front-end inserted them: what a copy of
+  /// the scan's submaps needs (the daemon's saves while mapping). The back-end does not keep them.
+  std::vector<double> ranges_m;
   /// The submaps the scan went into (oldest first) and the one it finished, if any.
   std::vector<std::shared_ptr<const Submap>> submaps;
   std::shared_ptr<const Submap> finished;

@@ -50,7 +50,9 @@ SlamNode SlamSystem::MakeNode(const LaserScan& scan, const std::optional<Pose2D>
   node.T_local_base = result.T_map_base;
   node.T_odom_base = T_odom_base;
   node.T_base_sensor = front_end_options.T_base_sensor;
-  node.points_sensor = FilterScan(scan, front_end_options.scan_filter).points_sensor;
+  FilteredScan filtered = FilterScan(scan, front_end_options.scan_filter);
+  node.points_sensor = std::move(filtered.points_sensor);
+  node.ranges_m = std::move(filtered.ranges_m);
   node.submaps = result.submap_insertion.submaps;
   node.finished = result.submap_insertion.finished;
   return node;

@@ -5,10 +5,12 @@
 #include <system_error>
 #include <utility>
 
+#include "core/front_end/front_end.h"
 #include "core/localisation/saved_submap_appearance.h"
 #include "core/map/occupancy_grid.h"
 #include "core/matching/scan_to_map_matcher.h"
 #include "core/submaps/composite_map_image.h"
+#include "core/submaps/submap.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/map_writer.h"
 #include "daemon/runtime/realtime_setup.h"
@@ -96,13 +98,16 @@ void BackEndWorker::Consume(BackEndScan&& scan) {
     SlamNode& node = scan.node;
     const std::size_t index = slam_.num_nodes();
     if (!node.submaps.empty()) {
-      recent_scans_.push_back({index, node.submaps.front()->id(), node.points_sensor, node.T_base_sensor});
+      recent_scans_.push_back({index, node.submaps.front()->id(), node.submaps.back()->id(),
+                               node.points_sensor, std::move(node.ranges_m), node.T_base_sensor,
+                               node.T_local_base * node.T_base_sensor});
     }
     if (node.finished) {
-      // A finished submap holds its scans: those whose oldest submap it is (or an older one) leave.
+      // Submaps finish in id order: the scans whose newest submap this is (or an older one) are held by
+      // finished submaps alone now.
       finished_submaps_.push_back(node.finished);
       const int finished_id = node.finished->id();
-      while (!recent_scans_.empty() && recent_scans_.front().first_submap_id <= finished_id)
+      while (!recent_scans_.empty() && recent_scans_.front().last_submap_id <= finished_id)
         recent_scans_.pop_front();
     }
     slam_.AddNode(std::move(node));
@@ -175,6 +180,7 @@ MapImage BackEndWorker::RenderMap(const Pose2D& T_user_map) const {
   OccupancyGrid recent(grid_options);
   std::vector<Eigen::Vector2d> points_map;
   for (const RecentScan& scan : recent_scans_) {
+    if (scan.first_submap_id <= last_finished_id()) continue;
     const Pose2D T_map_sensor = T_user_map * slam_.NodePose(scan.node) * scan.T_base_sensor;
     TransformPoints(scan.points_sensor, T_map_sensor, &points_map);
     recent.Insert(points_map, T_map_sensor.translation());
@@ -210,16 +216,23 @@ SlamState BackEndWorker::ExportState(const Pose2D& T_user_map) const {
   for (SlamStateNode& node : state.nodes) node.T_global_base = T_user_map * node.T_global_base;
   state.T_global_local = T_user_map * state.T_global_local;
   if (finished_) return state;
-  // Submaps finish in id order: the finished ones are ids 0 .. kept-1.
-  std::size_t kept = 0;
-  while (kept < state.submaps.size() && kept < finished_submaps_.size() &&
-         state.submaps[kept].submap == finished_submaps_[kept])
-    ++kept;
-  state.submaps.resize(kept);
-  std::erase_if(state.constraints, [kept](const PoseGraphConstraint& c) {
-    return c.kind != ConstraintKind::kOdometry && static_cast<std::size_t>(c.submap.value) >= kept;
-  });
+  // Submaps finish in id order: ids 0 .. finished_submaps_.size()-1 are frozen, the rest are active.
+  for (std::size_t i = finished_submaps_.size(); i < state.submaps.size(); ++i)
+    state.submaps[i].submap = RebuildActiveSubmap(*state.submaps[i].submap);
   return state;
+}
+
+std::shared_ptr<const Submap> BackEndWorker::RebuildActiveSubmap(const Submap& live) const {
+  // Only the id and the origin of `live` are read: both are set when it is made and never written again,
+  // while the front-end thread goes on inserting into its cells.
+  const int id = live.id();
+  auto copy = std::make_shared<Submap>(id, live.T_local_submap(), FrontEnd::MakeMatcher(front_end_options_),
+                                       front_end_options_.submaps.grid);
+  for (const RecentScan& scan : recent_scans_)
+    if (scan.first_submap_id <= id && id <= scan.last_submap_id)
+      copy->Insert(scan.points_sensor, scan.ranges_m, scan.T_local_sensor);
+  copy->Finish();
+  return copy;
 }
 
 void BackEndWorker::SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary,
@@ -231,9 +244,14 @@ void BackEndWorker::SaveState(const SaveRequest& request, daemon::ServiceReply* 
   SlamState state = ExportState(request.T_user_map);
   if (state.submaps.empty()) return;  // Nothing to localise against yet: no state file (and no field).
   if (describer_) {
-    // Exported submaps are finished (immutable) and in id order, so a description made at an earlier save
-    // still holds.
+    // Finished submaps are immutable and in id order, so a description made at an earlier save still
+    // holds; a copy of an active one is described afresh at every save (it grows until it finishes).
+    const std::size_t frozen = finished_ ? state.submaps.size() : finished_submaps_.size();
     for (std::size_t i = 0; i < state.submaps.size(); ++i) {
+      if (i >= frozen) {
+        state.submaps[i].description = ToDescription(describer_->Describe(*state.submaps[i].submap));
+        continue;
+      }
       if (i == descriptions_.size())
         descriptions_.push_back(ToDescription(describer_->Describe(*state.submaps[i].submap)));
       state.submaps[i].description = descriptions_[i];

@@ -67,7 +67,7 @@ struct BackEndStats {
   std::atomic<std::uint64_t> nodes{0};              ///< Pose-graph scan nodes.
   std::atomic<std::uint64_t> submaps{0};            ///< Submaps known to the graph.
   std::atomic<std::uint64_t> finished_submaps{0};   ///< Frozen submaps: they hold the map.
-  std::atomic<std::uint64_t> recent_scans_kept{0};  ///< Node scans kept until a finished submap holds them.
+  std::atomic<std::uint64_t> recent_scans_kept{0};  ///< Node scans kept until their submaps are finished.
   std::atomic<std::uint64_t> loop_closures_tried{0};
   std::atomic<std::uint64_t> loop_closures_accepted{0};
   std::atomic<std::uint64_t> loop_closures_rejected{0};
@@ -87,11 +87,12 @@ struct BackEndStats {
 /// closure against finished submaps, Ceres pose graph) fed with the front-end's inserted scans as nodes.
 /// The front-end thread only queues (Submit never blocks; the queue drops the oldest when full) and reads
 /// the correction T_global_local (T_map_local: front-end frame → optimised map frame) under a short lock.
-/// Memory: finished submaps hold the map; a node's scan points are kept only until a finished submap holds
-/// them; the trajectory keeps one pose per scan. Saves (on request and at shutdown) render the finished
-/// submaps at their optimised poses plus the recent scans, and write map PGM + YAML + PNG and the TUM
-/// trajectory (every scan, at its node's optimised pose) atomically into the state directory, and with
-/// `save_state` the SLAM state (`<name>.wsdfstate`, the file a restart loads for localisation mode).
+/// Memory: finished submaps hold the map; a node's scan (points and ranges) is kept only until every submap
+/// it went into is finished; the trajectory keeps one pose per scan. Saves (on request and at shutdown)
+/// render the finished submaps at their optimised poses plus the scans no finished submap holds yet, and
+/// write map PGM + YAML + PNG and the TUM trajectory (every scan, at its node's optimised pose) atomically
+/// into the state directory, and with `save_state` the SLAM state (`<name>.wsdfstate`, the file a restart
+/// loads for localisation mode).
 class BackEndWorker {
  public:
   explicit BackEndWorker(const BackEndWorkerOptions& options);
@@ -127,9 +128,12 @@ class BackEndWorker {
   const QueueCounters& queue_counters() const { return scans_.counters(); }
   const BackEndStats& stats() const { return stats_; }
 
-  /// The state a save writes: after the final optimisation every submap (the front-end has stopped);
-  /// before it only the finished submaps (the front-end still writes the active ones) and the constraints
-  /// to them. In the map frame re-anchored by `T_user_map` (set_pose), as the map picture. Worker thread.
+  /// The state a save writes: every submap the graph knows, with every constraint of the last solution. After
+  /// the final optimisation (the front-end has stopped) the submaps themselves; before it the finished ones
+  /// and, for each active one (which the front-end is still writing), a copy rebuilt from the kept scans
+  /// (the same scans, ranges and poses in the same order: the same cells), so that a save while mapping
+  /// holds the whole map so far. In the map frame re-anchored by `T_user_map` (set_pose), as the map
+  /// picture. Worker thread.
   SlamState ExportState(const Pose2D& T_user_map) const;
 
   /// Writes `<dir>/<name>.pgm/.yaml/.png` and `<name>.tum`. Pure I/O helper.
@@ -148,12 +152,15 @@ class BackEndWorker {
     Pose2D T_local_base;
     std::optional<std::size_t> last_node;
   };
-  /// A node's scan, kept until a finished submap holds it.
+  /// A node's scan, kept until every submap it went into (ids first..last) is finished.
   struct RecentScan {
     std::size_t node;
     int first_submap_id;
+    int last_submap_id;
     std::vector<Eigen::Vector2d> points_sensor;
+    std::vector<double> ranges_m;
     Pose2D T_base_sensor;
+    Pose2D T_local_sensor;  ///< Where the front-end inserted it.
   };
 
   void Run();
@@ -165,6 +172,11 @@ class BackEndWorker {
   void SaveState(const SaveRequest& request, daemon::ServiceReply* reply);
   std::vector<StampedPose2D> OptimisedTrajectory(const Pose2D& T_user_map) const;
   MapImage RenderMap(const Pose2D& T_user_map) const;
+  /// A frozen copy of the active submap `live` (id and origin are read: constant after construction), made
+  /// from the kept scans that went into it.
+  std::shared_ptr<const Submap> RebuildActiveSubmap(const Submap& live) const;
+  /// The id of the newest finished submap; -1 before the first.
+  int last_finished_id() const { return finished_submaps_.empty() ? -1 : finished_submaps_.back()->id(); }
 
   BackEndWorkerOptions options_;
   FrontEndOptions front_end_options_;

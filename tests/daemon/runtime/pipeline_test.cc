@@ -18,6 +18,7 @@
 #include <spdlog/sinks/null_sink.h>
 
 #include "daemon/config/daemon_config_loader.h"
+#include "daemon/state/slam_state_codec.h"
 #include "daemon/state/slam_state_file.h"
 #include "tests/daemon/runtime/loopback_sender.h"
 #include "tests/daemon/runtime/test_recording.h"
@@ -35,7 +36,8 @@ class PipelineTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  DaemonConfig Config(bool can_enabled, bool lidar_clock = false, const std::string& load_state = "") {
+  DaemonConfig Config(bool can_enabled, bool lidar_clock = false, const std::string& load_state = "",
+                      const std::string& extra_yaml = "") {
     const std::string yaml =
         "state: {directory: " + (dir_ / "state").string() + ", load_state: '" + load_state +
         "'}\n"
@@ -53,7 +55,8 @@ class PipelineTest : public ::testing::Test {
         ", silent_timeout_s: 600.0" +
         (lidar_clock ? ", stamp_clock: lidar, clock_fit: {min_span_s: 0.2}" : "") +
         "}\n"
-        "runtime: {front_end_priority: 0, lock_memory: false}\n";
+        "runtime: {front_end_priority: 0, lock_memory: false}\n" +
+        extra_yaml;
     std::vector<std::string> errors;
     std::optional<DaemonConfig> config = ParseDaemonConfig(yaml, dir_, &errors);
     EXPECT_TRUE(config) << errors.front();
@@ -135,9 +138,8 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   EXPECT_TRUE(saved.details.contains("submaps")) << saved.details.dump();
   for (const char* file : {"lab.pgm", "lab.yaml", "lab.png", "lab.tum"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / file)) << file;
-  // While mapping the state holds the finished submaps only: written (and named) once there is one.
-  EXPECT_EQ(saved.details.contains("state_file"), std::filesystem::exists(dir_ / "state" / "lab.wsdfstate"))
-      << saved.details.dump();
+  // While mapping the state holds every submap so far, the active ones as copies rebuilt from their scans.
+  EXPECT_EQ(saved.details["state_file"], "lab.wsdfstate") << saved.details.dump();
   EXPECT_TRUE(pipeline.Stop());
   EXPECT_TRUE(std::filesystem::exists(dir_ / "state" / "last.pgm"));
   // ... and the whole SLAM state beside it, a file that loads.
@@ -153,6 +155,41 @@ TEST_F(PipelineTest, LidarAndCanGivePosesAndServeTheDaemonService) {
   EXPECT_GE(after["optimizations"].get<int>(), 1) << after.dump(2);
   EXPECT_GE(after["submaps"].get<int>(), 1) << after.dump(2);
   EXPECT_EQ(after["nodes"], status["front_end"]["inserted"]) << after.dump(2);
+}
+
+TEST_F(PipelineTest, ASaveWhileMappingHoldsExactCopiesOfTheActiveSubmaps) {
+  // Submaps of 8 scans: some finish during the recording, and the two active ones at the end share scans
+  // with the newest finished one (each scan goes into both active submaps).
+  Pipeline pipeline(Config(true, false, "", "slam: {scans_per_submap: 8}\n"), Logger());
+  ASSERT_EQ(pipeline.Start(), "");
+  SendRecording(pipeline, true);
+  const daemon::ServiceReply saved = Call([&](daemon::ReplyCallback done) { pipeline.SaveMap("mid", done); });
+  ASSERT_TRUE(saved.ok) << saved.error;
+  EXPECT_EQ(saved.details["state_file"], "mid.wsdfstate") << saved.details.dump();
+  EXPECT_GE(saved.details["submaps"].get<int>(), 1) << "no finished submap: " << saved.details.dump();
+  EXPECT_TRUE(pipeline.Stop());
+  SlamState mid, last;
+  std::string error;
+  ASSERT_TRUE(LoadSlamStateFile(dir_ / "state" / "mid.wsdfstate", FrontEndOptions{}, &mid, &error)) << error;
+  ASSERT_TRUE(LoadSlamStateFile(dir_ / "state" / "last.wsdfstate", FrontEndOptions{}, &last, &error))
+      << error;
+  // No scan came between the two saves, so the copies of the active submaps in the save made while mapping
+  // hold exactly the cells of the submaps themselves in the final save.
+  ASSERT_GE(mid.submaps.size(), saved.details["submaps"].get<std::size_t>() + 1) << saved.details.dump();
+  ASSERT_EQ(mid.submaps.size(), last.submaps.size());
+  EXPECT_EQ(mid.nodes.size(), last.nodes.size());
+  const auto submap_bytes = [&last](const SlamStateSubmap& submap) {
+    SlamState one;
+    one.front_end = last.front_end;
+    one.submaps.push_back({submap.submap, Pose2D(), {}});
+    return EncodeSlamState(one);
+  };
+  for (std::size_t i = 0; i < last.submaps.size(); ++i) {
+    EXPECT_GT(mid.submaps[i].submap->num_scans(), 0u) << "submap " << i;
+    EXPECT_EQ(mid.submaps[i].submap->num_scans(), last.submaps[i].submap->num_scans()) << "submap " << i;
+    EXPECT_TRUE(submap_bytes(mid.submaps[i]) == submap_bytes(last.submaps[i]))
+        << "submap " << i << ": cells differ";
+  }
 }
 
 std::string FileBytes(const std::filesystem::path& path) {

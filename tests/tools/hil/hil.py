@@ -588,8 +588,8 @@ def scenario_can_silent(args, work):
 
 def scenario_kill9_during_save(args, work):
     """kill -9 while save_map rewrites a map leaves the previous map intact (valid files). 250 scans (~530
-    rotations): enough for finished submaps whatever the run (150 were not always: a save before the first
-    submap finishes writes no state file), so that every save also writes keep.wsdfstate."""
+    rotations), so that the saves hold finished submaps too (a save while mapping writes keep.wsdfstate
+    whatever it holds: the active submaps go in as copies)."""
     pcap, candump = synthesise(args, work, 55, 250, "k")
     for attempt, delay_s in enumerate((0.0, 0.002, 0.01, 0.05)):
         daemon = Daemon(args, work, name="slamd%d" % attempt).start()
@@ -600,7 +600,7 @@ def scenario_kill9_during_save(args, work):
             if attempt == 0:
                 reply = client.request({"request": "save_map", "name": "keep"}, "SAVE_MAP", 30)
                 check(reply.get("class") == "SAVE_MAP", "save_map failed: %r" % reply)
-                check("state_file" in reply, "the first save wrote no state file (no finished submap): %r" % reply)
+                check("state_file" in reply, "the first save wrote no state file: %r" % reply)
             before = check_map_files(daemon.state, "keep")
             state_before = check_state_file(os.path.join(daemon.state, "keep.wsdfstate"))
             client.send({"request": "save_map", "name": "keep"})
