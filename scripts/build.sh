@@ -6,5 +6,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${1:-$root/build}
 shift || true
 "$root/scripts/install-deps.sh"
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=${WSDF_BUILD_TYPE:-Release} -DWSDF_WERROR=ON "$@" >/dev/null
+source "$root/scripts/ccache-env.sh"
+cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=${WSDF_BUILD_TYPE:-Release} -DWSDF_WERROR=ON \
+  "${wsdf_launcher[@]}" "$@" >/dev/null
 cmake --build "$build_dir" -j "$(nproc)"

@@ -6,8 +6,9 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-30}
 build_dir=$root/build-fuzz
 "$root/scripts/install-deps.sh"
+source "$root/scripts/ccache-env.sh"
 CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSDF_BUILD_FUZZERS=ON -DWSDF_WERROR=ON \
-  -DWSDF_BUILD_TESTS=OFF -DWSDF_BUILD_BENCHMARKS=OFF >/dev/null
+  -DWSDF_BUILD_TESTS=OFF -DWSDF_BUILD_BENCHMARKS=OFF "${wsdf_launcher[@]}" >/dev/null
 # Only the fuzz targets (and the libraries they link), not the tools.
 mapfile -t names < <(cmake --build "$build_dir" --target help | sed -n 's/^\.\.\. \([a-z0-9_]*_fuzzer\)$/\1/p')
 if ((${#names[@]} == 0)); then

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libeigen3-dev libceres-dev libboost-dev libspdlog-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpcap-dev nlohmann-json3-dev libcli11-dev
   libpng-dev zlib1g-dev libsystemd-dev libprotobuf-dev protobuf-compiler libopencv-dev
