@@ -131,9 +131,9 @@ class BackEndWorker {
   /// The state a save writes: every submap the graph knows, with every constraint of the last solution. After
   /// the final optimisation (the front-end has stopped) the submaps themselves; before it the finished ones
   /// and, for each active one (which the front-end is still writing), a copy rebuilt from the kept scans
-  /// (the same scans, ranges and poses in the same order: the same cells), so that a save while mapping
-  /// holds the whole map so far. In the map frame re-anchored by `T_user_map` (set_pose), as the map
-  /// picture. Worker thread.
+  /// (the same scans, ranges and poses in the same order: the same cells; a scan the full queue dropped is
+  /// missing from the copy as from the graph), so that a save while mapping holds the whole map so far. In
+  /// the map frame re-anchored by `T_user_map` (set_pose), as the map picture. Worker thread.
   SlamState ExportState(const Pose2D& T_user_map) const;
 
   /// Writes `<dir>/<name>.pgm/.yaml/.png` and `<name>.tum`. Pure I/O helper.
