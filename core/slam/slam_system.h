@@ -18,8 +18,9 @@ struct SlamSystemOptions {
   SlamBackEndOptions back_end;
   /// Each submap holds at least this many scans and this much path (SubmapOptions), up to the cap. 120 scans
   /// were chosen on intel (ATE 9.9 m with 60, 7.4 m with 120). A path of 40-70 m with 30 scans is better on
-  /// the drifting logs but not yet the default (the daemon's first minute finishes no submap, and CSAIL
-  /// relocalisation makes one wrong match): docs/BENCHMARKS.md §9.5.
+  /// the drifting logs but not yet the default (no loop closure in the CSAIL prefix test, and CSAIL
+  /// relocalisation makes one wrong match; saves while mapping hold the active submaps since 2026-12-22):
+  /// docs/BENCHMARKS.md §9.5.
   int default_scans_per_submap = 120;
   double default_submap_min_path_length_m = 0.0;
   int default_max_scans_per_submap = 600;
