@@ -99,8 +99,7 @@ void BackEndWorker::Consume(BackEndScan&& scan) {
     const std::size_t index = slam_.num_nodes();
     if (!node.submaps.empty()) {
       recent_scans_.push_back({index, node.submaps.front()->id(), node.submaps.back()->id(),
-                               node.points_sensor, std::move(node.ranges_m), node.T_base_sensor,
-                               node.T_local_base * node.T_base_sensor});
+                               node.points_sensor, std::move(node.ranges_m), node.T_base_sensor});
     }
     if (node.finished) {
       // Submaps finish in id order: the scans whose newest submap this is (or an older one) are held by
@@ -230,7 +229,7 @@ std::shared_ptr<const Submap> BackEndWorker::RebuildActiveSubmap(const Submap& l
                                        front_end_options_.submaps.grid);
   for (const RecentScan& scan : recent_scans_)
     if (scan.first_submap_id <= id && id <= scan.last_submap_id)
-      copy->Insert(scan.points_sensor, scan.ranges_m, scan.T_local_sensor);
+      copy->Insert(scan.points_sensor, scan.ranges_m, slam_.NodeLocalPose(scan.node) * scan.T_base_sensor);
   copy->Finish();
   return copy;
 }

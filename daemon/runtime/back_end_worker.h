@@ -160,7 +160,6 @@ class BackEndWorker {
     std::vector<Eigen::Vector2d> points_sensor;
     std::vector<double> ranges_m;
     Pose2D T_base_sensor;
-    Pose2D T_local_sensor;  ///< Where the front-end inserted it.
   };
 
   void Run();
