@@ -96,6 +96,14 @@ BranchAndBoundResult BranchAndBoundScanMatcher::Match(const Pose2D& initial_T_ma
              points_sensor, /*exhaustive=*/false);
 }
 
+BranchAndBoundResult BranchAndBoundScanMatcher::MatchInWindow(const Pose2D& initial_T_map_sensor,
+                                                              std::span<const Eigen::Vector2d> points_sensor,
+                                                              double window_x_m, double window_y_m,
+                                                              double window_yaw_rad) const {
+  return Run(MakeWindow(initial_T_map_sensor, points_sensor, window_x_m, window_y_m, window_yaw_rad),
+             points_sensor, /*exhaustive=*/false);
+}
+
 BranchAndBoundResult BranchAndBoundScanMatcher::MatchExhaustive(
     const Pose2D& initial_T_map_sensor, std::span<const Eigen::Vector2d> points_sensor) const {
   return Run(MakeWindow(initial_T_map_sensor, points_sensor, options_.window_x_m, options_.window_y_m,

@@ -61,6 +61,10 @@ class BranchAndBoundScanMatcher {
   /// Searches the window of the options around `initial_T_map_sensor` for sensor-frame points.
   BranchAndBoundResult Match(const Pose2D& initial_T_map_sensor,
                              std::span<const Eigen::Vector2d> points_sensor) const;
+  /// The same with a window of its own (±window_x_m, ±window_y_m, ±window_yaw_rad) instead of the options'.
+  BranchAndBoundResult MatchInWindow(const Pose2D& initial_T_map_sensor,
+                                     std::span<const Eigen::Vector2d> points_sensor, double window_x_m,
+                                     double window_y_m, double window_yaw_rad) const;
   /// Searches the whole grid at every rotation (relocalisation: no initial guess).
   BranchAndBoundResult MatchFullWindow(std::span<const Eigen::Vector2d> points_sensor) const;
   /// Searches the whole grid only at the rotations within ±window_yaw_rad of each of `yaws_rad`

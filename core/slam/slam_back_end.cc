@@ -22,6 +22,8 @@ std::string SlamBackEndOptions::Validate() const {
   if (max_candidates_per_node < 0) return "max_candidates_per_node must be >= 0";
   if (min_loop_node_separation < 1) return "min_loop_node_separation must be >= 1";
   if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
+  if (!(tracked_loop_closure_path_m >= 0.0) || !(tracked_window_m >= 0.0) || !(tracked_window_yaw_rad >= 0.0))
+    return "tracked_loop_closure_path_m, tracked_window_m and tracked_window_yaw_rad must be >= 0";
   if (!(loop_closure_max_residual_sigmas >= 0.0)) return "loop_closure_max_residual_sigmas must be >= 0";
   if (optimize_every_n_nodes < 1) return "optimize_every_n_nodes must be >= 1";
   for (const double sigma : {intra_submap_sigma_m, intra_submap_sigma_rad, loop_closure_sigma_m,
@@ -107,6 +109,7 @@ int SlamBackEnd::EnsureSubmapNode(const std::shared_ptr<const Submap>& submap) {
   submap_nodes_.push_back(graph_->AddSubmapNode(T_global_local_ * submap->T_local_submap()).value);
   submap_last_node_.push_back(0);
   submap_inserted_nodes_.emplace_back();
+  submap_last_closure_node_.emplace_back();
   ++stats_.submaps;
   return submap_nodes_.back();
 }
@@ -119,6 +122,10 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   added.has_odometry = node.T_odom_base.has_value();
   if (added.has_odometry) added.T_odom_base = *node.T_odom_base;
   added.T_base_sensor = node.T_base_sensor;
+  if (!nodes_.empty()) {
+    added.path_m = nodes_.back().path_m +
+                   (node.T_local_base.translation() - nodes_.back().T_local_base.translation()).norm();
+  }
   added.points_sensor = std::move(node.points_sensor);
   added.coarse_points_sensor =
       AdaptiveVoxelFilter(options_.loop_closure_voxel_filter).Filter(added.points_sensor);
@@ -177,7 +184,15 @@ void SlamBackEnd::FindLoopClosureCandidates(std::size_t node_index,
     stats_.candidates_skipped += candidates.size() - budget;
     candidates.resize(budget);
   }
-  for (const auto& candidate : candidates) searches->push_back({node_index, candidate.second, std::nullopt});
+  for (const auto& candidate : candidates) {
+    // Tracked: the last optimisation kept a closure to this submap from a node a short path back.
+    const std::optional<std::size_t>& last =
+        submap_last_closure_node_[static_cast<std::size_t>(finished_[candidate.second].submap->id())];
+    const bool tracked =
+        options_.tracked_loop_closure_path_m > 0.0 && last.has_value() && *last <= node_index &&
+        nodes_[node_index].path_m - nodes_[*last].path_m <= options_.tracked_loop_closure_path_m;
+    searches->push_back({node_index, candidate.second, tracked, std::nullopt});
+  }
 }
 
 void SlamBackEnd::RunPendingSearches() {
@@ -186,10 +201,12 @@ void SlamBackEnd::RunPendingSearches() {
   for (const std::size_t node_index : pending_searches_) FindLoopClosureCandidates(node_index, &searches);
   parallel_for_(searches.size(), [this, &searches](std::size_t i) {
     LoopClosureSearch& search = searches[i];
-    search.T_submap_base = MatchLoopClosure(search.node_index, finished_[search.finished_index]);
+    search.T_submap_base =
+        MatchLoopClosure(search.node_index, finished_[search.finished_index], search.tracked);
   });
   for (const LoopClosureSearch& search : searches) {
     ++stats_.loop_closures_tried;
+    if (search.tracked) ++stats_.tracked_searches;
     if (!search.T_submap_base.has_value()) {
       ++stats_.loop_closures_rejected;
       continue;
@@ -201,14 +218,17 @@ void SlamBackEnd::RunPendingSearches() {
   pending_searches_.clear();
 }
 
-std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index,
-                                                    const FinishedSubmap& candidate) const {
+std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate,
+                                                    bool tracked) const {
   const Node& node = nodes_[node_index];
   const Submap& submap = *candidate.submap;
   const Pose2D T_global_sensor = graph_->ScanPose(ScanNode(node.id)) * node.T_base_sensor;
   const Pose2D initial_T_grid_sensor = T_global_grid(submap).inverse() * T_global_sensor;
   const BranchAndBoundResult coarse =
-      candidate.matcher->Match(initial_T_grid_sensor, node.coarse_points_sensor);
+      tracked ? candidate.matcher->MatchInWindow(initial_T_grid_sensor, node.coarse_points_sensor,
+                                                 options_.tracked_window_m, options_.tracked_window_m,
+                                                 options_.tracked_window_yaw_rad)
+              : candidate.matcher->Match(initial_T_grid_sensor, node.coarse_points_sensor);
   if (!coarse.found) return std::nullopt;
   const ScanMatchResult refined = submap.matcher().Match(node.points_sensor, coarse.T_map_sensor);
   if (!refined.usable()) return std::nullopt;
@@ -265,6 +285,17 @@ void SlamBackEnd::Optimize() {
     }
   }
   T_global_local_ = GlobalFromLocal(graph_->ScanPose(ScanNode(nodes_.back().id)), nodes_.back().T_local_base);
+  // The closures this solution kept, for the tracked searches of the next batches.
+  for (std::optional<std::size_t>& last : submap_last_closure_node_) last.reset();
+  for (const PoseGraphConstraint& c : graph_->constraints()) {
+    if (c.kind != ConstraintKind::kLoopClosure || !c.enabled) continue;
+    const auto scan = static_cast<std::size_t>(c.to_scan.value);
+    const auto submap = std::find(submap_nodes_.begin(), submap_nodes_.end(), c.submap.value);
+    assert(scan < nodes_.size() && nodes_[scan].id == c.to_scan.value && submap != submap_nodes_.end());
+    std::optional<std::size_t>& last =
+        submap_last_closure_node_[static_cast<std::size_t>(submap - submap_nodes_.begin())];
+    if (!last.has_value() || *last < scan) last = scan;
+  }
 }
 
 }  // namespace wsdf

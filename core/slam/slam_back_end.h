@@ -54,6 +54,16 @@ struct SlamBackEndOptions {
   /// Submaps whose last scan is fewer than this many nodes before the scan are not loop-closure candidates:
   /// they are already tied to it through the front-end's overlapping submaps, and would eat the budget.
   int min_loop_node_separation = 120;
+  /// A candidate submap that the last optimisation already ties to the recent path (it kept a loop closure
+  /// to it from a node at most this far back along the front-end's path) is searched in the small window
+  /// below instead of the full one: the graph knows where the scan lies in it to about the front-end's drift
+  /// over that path. The full window is for the first closure to a submap, when the drift is unknown. On
+  /// CSAIL 331 of 1061 searches are tracked: constraint search −21 %, closures the gate leaves out 12 → 2
+  /// (so fewer second solves), the same accuracy; the 33 drifting logs give the same count below 0.5 m
+  /// (docs/BENCHMARKS.md §9.7). 0: always the full window.
+  double tracked_loop_closure_path_m = 10.0;
+  double tracked_window_m = 1.0;
+  double tracked_window_yaw_rad = 0.17453292519943295;  // 10°
   /// Each optimisation solves with every loop closure, then leaves out those still more than this many
   /// standard deviations off (the rest of the graph contradicts them: false closures) and solves again; the
   /// next optimisation judges them afresh. 0: one pass with every closure. The strong closures above pull
@@ -110,7 +120,8 @@ struct SlamBackEndStats {
   std::size_t loop_closures_accepted = 0;  ///< ... that reached the minimum score and refined well.
   std::size_t loop_closures_rejected = 0;
   std::size_t candidates_skipped = 0;  ///< Candidates beyond max_candidates_per_node.
-  std::size_t searches_skipped = 0;    ///< Nodes due a search while searching was off (a back-end behind).
+  std::size_t tracked_searches = 0;  ///< Of the tried, run in the small window (tracked_loop_closure_path_m).
+  std::size_t searches_skipped = 0;  ///< Nodes due a search while searching was off (a back-end behind).
   std::size_t loop_closures_disabled = 0;  ///< Accepted ones left out of the last optimisation (outliers).
   std::size_t optimizations = 0;
   int optimizer_iterations = 0;
@@ -177,6 +188,7 @@ class SlamBackEnd {
     bool has_odometry = false;
     Pose2D T_odom_base;
     Pose2D T_base_sensor;
+    double path_m = 0.0;  // the front-end's path length from the first node
     std::vector<Eigen::Vector2d> points_sensor;
     std::vector<Eigen::Vector2d> coarse_points_sensor;  // voxel-filtered, for branch-and-bound
   };
@@ -190,6 +202,7 @@ class SlamBackEnd {
   struct LoopClosureSearch {
     std::size_t node_index;
     std::size_t finished_index;           // into finished_
+    bool tracked = false;                 // searched in the small window
     std::optional<Pose2D> T_submap_base;  // the result: a loop closure found
   };
 
@@ -201,7 +214,8 @@ class SlamBackEnd {
   /// found, in order.
   void RunPendingSearches();
   /// Branch and bound plus refinement for one search; const (it may run on any thread).
-  std::optional<Pose2D> MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate) const;
+  std::optional<Pose2D> MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate,
+                                         bool tracked) const;
   /// A loop-closure constraint of node `node` (index into nodes_) to submap `submap_id`, with the closures'
   /// standard deviations.
   void AddLoopClosure(std::size_t node, int submap_id, const Pose2D& T_submap_base);
@@ -217,6 +231,9 @@ class SlamBackEnd {
   std::vector<std::size_t> submap_last_node_;                    // by submap id
   std::vector<std::vector<std::size_t>> submap_inserted_nodes_;  // by submap id, until it is finished
   std::vector<FinishedSubmap> finished_;
+  /// By submap id: the latest node with a loop closure to it that the last optimisation kept (enabled), if
+  /// any.
+  std::vector<std::optional<std::size_t>> submap_last_closure_node_;
   Pose2D T_global_local_;
   std::size_t nodes_since_optimization_ = 0;
   bool search_enabled_ = true;

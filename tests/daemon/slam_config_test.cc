@@ -24,6 +24,9 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   options.back_end.odometry_sigma_rad_per_m = 1.0;
   options.back_end.loop_closure_loss = LoopClosureLoss::kCauchy;
   options.back_end.loop_closure_max_residual_sigmas = 3.0;
+  options.back_end.tracked_loop_closure_path_m = 0.0;
+  options.back_end.tracked_window_m = 4.0;
+  options.back_end.tracked_window_yaw_rad = 1.0;
   LocalisationConfig localisation;  // its defaults: localisation_config_test
   const auto errors = LoadSlamOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &options, &localisation);
   ASSERT_THAT(errors, IsEmpty());
@@ -51,6 +54,9 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(b.max_candidates_per_node, d.back_end.max_candidates_per_node);
   EXPECT_EQ(b.min_loop_node_separation, d.back_end.min_loop_node_separation);
   EXPECT_DOUBLE_EQ(b.max_refinement_correction_m, d.back_end.max_refinement_correction_m);
+  EXPECT_DOUBLE_EQ(b.tracked_loop_closure_path_m, d.back_end.tracked_loop_closure_path_m);
+  EXPECT_DOUBLE_EQ(b.tracked_window_m, d.back_end.tracked_window_m);
+  EXPECT_NEAR(b.tracked_window_yaw_rad, d.back_end.tracked_window_yaw_rad, kDegTolerance);
   EXPECT_DOUBLE_EQ(b.loop_closure.window_x_m, d.back_end.loop_closure.window_x_m);
   EXPECT_DOUBLE_EQ(b.loop_closure.window_y_m, d.back_end.loop_closure.window_y_m);
   EXPECT_NEAR(b.loop_closure.window_yaw_rad, d.back_end.loop_closure.window_yaw_rad, kDegTolerance);
@@ -69,7 +75,8 @@ TEST(SlamConfig, ReadsOverridesAndAngleUnits) {
   const auto errors = ReadSlamOptions(
       YAML::Load("scans_per_submap: 60\npose_graph: {loop_closure_sigma_deg: 1.0, odometry_sigma_per_m: 0.2,"
                  " loop_closure_loss: cauchy}\n"
-                 "loop_closure: {every_n_nodes: 1, branch_and_bound: {window_yaw_deg: 45, min_score: 0.6},"
+                 "loop_closure: {every_n_nodes: 1, tracked_path_m: 0, tracked_window_yaw_deg: 5, "
+                 "branch_and_bound: {window_yaw_deg: 45, min_score: 0.6},"
                  " voxel_filter: {min_num_points: 50}}"),
       &options);
   ASSERT_THAT(errors, IsEmpty());
@@ -78,6 +85,8 @@ TEST(SlamConfig, ReadsOverridesAndAngleUnits) {
   EXPECT_NEAR(options.back_end.loop_closure_sigma_rad, 0.017453293, 1e-9);
   EXPECT_DOUBLE_EQ(options.back_end.odometry_sigma_per_m, 0.2);
   EXPECT_EQ(options.back_end.loop_closure_every_n_nodes, 1);
+  EXPECT_DOUBLE_EQ(options.back_end.tracked_loop_closure_path_m, 0.0);
+  EXPECT_NEAR(options.back_end.tracked_window_yaw_rad, 0.087266463, 1e-9);
   EXPECT_NEAR(options.back_end.loop_closure.window_yaw_rad, 0.785398163, 1e-9);
   EXPECT_DOUBLE_EQ(options.back_end.loop_closure.min_score, 0.6);
   EXPECT_EQ(options.back_end.loop_closure_voxel_filter.min_num_points, 50u);
@@ -107,6 +116,10 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   EXPECT_THAT(read("submap_min_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_min_path_length_m")));
   EXPECT_THAT(read("loop_closure: {voxel_filter: {min_num_points: -3}}"),
               ElementsAre("slam.loop_closure.voxel_filter.min_num_points: must be >= 0"));
+  EXPECT_THAT(
+      read("loop_closure: {tracked_window_m: -1}"),
+      ElementsAre("slam: tracked_loop_closure_path_m, tracked_window_m and tracked_window_yaw_rad must be "
+                  ">= 0"));
   EXPECT_THAT(read("pose_graph: {odometry_sigma_m: 0}"), ElementsAre("slam: constraint sigmas must be > 0"));
   EXPECT_THAT(read("loop_closure: {branch_and_bound: {min_score: 2}}"),
               ElementsAre("slam: branch_and_bound min_score must be in [0, 1]"));

@@ -90,9 +90,9 @@ void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::Offline
               b.submaps, b.optimizations, b.optimizer_iterations);
   std::printf(
       "loop closures     tried %zu, accepted %zu, rejected %zu, left out of the last optimisation %zu "
-      "(candidates over budget %zu)\n",
+      "(candidates over budget %zu; %zu searched in the tracked window)\n",
       b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected, b.loop_closures_disabled,
-      b.candidates_skipped);
+      b.candidates_skipped, b.tracked_searches);
   std::printf("back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s)\n", s.back_end_wall_s,
               s.optimization_wall_s, s.constraint_search_wall_s);
   std::printf(

@@ -39,6 +39,16 @@ const ProbabilityGrid& Room5cm() {
   return grid;
 }
 
+// A ±1.5 m, ±0.4 rad window over the room, depth 5.
+BranchAndBoundOptions SmallWindow() {
+  BranchAndBoundOptions options;
+  options.window_x_m = 1.5;
+  options.window_y_m = 1.5;
+  options.window_yaw_rad = 0.4;
+  options.branch_and_bound_depth = 5;
+  return options;
+}
+
 TEST(BranchAndBoundOptions, Validate) {
   EXPECT_EQ(BranchAndBoundOptions{}.Validate(), "");
   BranchAndBoundOptions options;
@@ -57,12 +67,7 @@ TEST(BranchAndBoundOptions, Validate) {
 
 TEST(BranchAndBoundScanMatcher, FindsAKnownOffset) {
   const auto world = testing::SyntheticWorld::Room();
-  BranchAndBoundOptions options;
-  options.window_x_m = 1.5;
-  options.window_y_m = 1.5;
-  options.window_yaw_rad = 0.4;
-  options.branch_and_bound_depth = 5;
-  const BranchAndBoundScanMatcher matcher(Room5cm(), options);
+  const BranchAndBoundScanMatcher matcher(Room5cm(), SmallWindow());
   const Pose2D truth(1.0, 0.5, 0.3);
   const Pose2D guess(truth.x() + 0.8, truth.y() - 0.6, truth.yaw() + 0.2);
   const BranchAndBoundResult result = matcher.Match(guess, ScanPoints(world, truth));
@@ -82,6 +87,31 @@ TEST(BranchAndBoundScanMatcher, FindsAKnownOffset) {
 
 // Over many random cases (grids, poses, windows, depths), branch and bound returns the same score as scoring
 // every candidate: no block holding the optimum is pruned.
+// The window of the call instead of the options' (the back-end's tracked searches): the same optimum when
+// the truth lies inside it, a much smaller search, and nothing outside it.
+TEST(BranchAndBoundScanMatcher, MatchInWindowSearchesOnlyItsOwnWindow) {
+  const auto world = testing::SyntheticWorld::Room();
+  const BranchAndBoundScanMatcher matcher(Room5cm(), SmallWindow());
+  const Pose2D truth(1.0, 0.5, 0.3);
+  const std::vector<Eigen::Vector2d> points = ScanPoints(world, truth);
+  const Pose2D near_guess(truth.x() + 0.2, truth.y() - 0.15, truth.yaw() + 0.05);
+  const BranchAndBoundResult wide = matcher.Match(near_guess, points);
+  const BranchAndBoundResult small = matcher.MatchInWindow(near_guess, points, 0.4, 0.3, 0.1);
+  ASSERT_TRUE(wide.found);
+  ASSERT_TRUE(small.found);
+  EXPECT_EQ(small.diagnostics.linear_bounds_cells, Eigen::Vector2i(8, 6));
+  EXPECT_LT(small.diagnostics.candidates, wide.diagnostics.candidates / 20);
+  EXPECT_LT((small.T_map_sensor.translation() - truth.translation()).norm(), 0.075);
+  EXPECT_NEAR(small.score, wide.score, 1e-12);
+  // The truth 0.8 m off the guess, outside a 0.3 m window: the best pose found stays inside the window.
+  const Pose2D far_guess(truth.x() + 0.8, truth.y(), truth.yaw());
+  const BranchAndBoundResult outside = matcher.MatchInWindow(far_guess, points, 0.3, 0.3, 0.1);
+  if (outside.found) {
+    EXPECT_LE(std::abs(outside.T_map_sensor.x() - far_guess.x()), 0.3 + 1e-9);
+    EXPECT_LT(outside.score, wide.score);
+  }
+}
+
 TEST(BranchAndBoundScanMatcher, NeverPrunesTheOptimum) {
   const auto world = testing::SyntheticWorld::Room();
   std::mt19937 rng(42);

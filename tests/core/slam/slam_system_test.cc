@@ -85,6 +85,9 @@ TEST_P(SlamLoop, ClosesTheLoopAndStaysOnTheTruth) {
   EXPECT_GT(run.stats.finished_submaps, 3u);
   EXPECT_GT(run.stats.loop_closures_accepted, 0u);
   EXPECT_GT(run.stats.optimizations, 5u);
+  // Once a closure to a submap is kept, the next searches against it on the lap run in the small window.
+  EXPECT_GT(run.stats.tracked_searches, 0u);
+  EXPECT_LT(run.stats.tracked_searches, run.stats.loop_closures_tried);
   EXPECT_LT(MaxDistance(run.node_poses, run.node_truth), 0.08);
 }
 
