@@ -84,6 +84,7 @@ slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; 
     max_candidates_per_node: 3      # ... against at most this many candidates, nearest first
     min_node_separation: 120        # submaps whose last scan is fewer nodes back are not loops
     max_refinement_correction_m: 0.3   # the refinement may move the branch-and-bound pose this far
+    refinement_levels: 2            # the refinement matches on this many of the submap's finest pyramid levels
     tracked_path_m: 10.0            # a submap the graph already ties to the last this-many metres of path ...
     tracked_window_m: 1.0           # ... is searched only this far (x and y) ...
     tracked_window_yaw_deg: 10.0    # ... and this far in yaw around the estimate (0 m path: always the full window)

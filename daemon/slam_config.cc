@@ -69,6 +69,7 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
   loop.Read("max_candidates_per_node", &b.max_candidates_per_node);
   loop.Read("min_node_separation", &b.min_loop_node_separation);
   loop.Read("max_refinement_correction_m", &b.max_refinement_correction_m);
+  loop.Read("refinement_levels", &b.loop_closure_refinement_levels);
   loop.Read("tracked_path_m", &b.tracked_loop_closure_path_m);
   loop.Read("tracked_window_m", &b.tracked_window_m);
   loop.ReadDegrees("tracked_window_yaw_deg", &b.tracked_window_yaw_rad);

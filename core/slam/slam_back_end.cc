@@ -8,6 +8,7 @@
 
 #include "core/back_end/pose_graph_2d.h"
 #include "core/matching/probability_grid.h"
+#include "core/matching/scan_to_map_matcher.h"
 #include "core/slam/slam_state.h"
 
 namespace wsdf {
@@ -22,6 +23,7 @@ std::string SlamBackEndOptions::Validate() const {
   if (max_candidates_per_node < 0) return "max_candidates_per_node must be >= 0";
   if (min_loop_node_separation < 1) return "min_loop_node_separation must be >= 1";
   if (!(max_refinement_correction_m > 0.0)) return "max_refinement_correction_m must be > 0";
+  if (loop_closure_refinement_levels < 1) return "loop_closure_refinement_levels must be >= 1";
   if (!(tracked_loop_closure_path_m >= 0.0) || !(tracked_window_m >= 0.0) || !(tracked_window_yaw_rad >= 0.0))
     return "tracked_loop_closure_path_m, tracked_window_m and tracked_window_yaw_rad must be >= 0";
   if (!(loop_closure_max_residual_sigmas >= 0.0)) return "loop_closure_max_residual_sigmas must be >= 0";
@@ -230,7 +232,9 @@ std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index, cons
                                                  options_.tracked_window_yaw_rad)
               : candidate.matcher->Match(initial_T_grid_sensor, node.coarse_points_sensor);
   if (!coarse.found) return std::nullopt;
-  const ScanMatchResult refined = submap.matcher().Match(node.points_sensor, coarse.T_map_sensor);
+  const ScanToMapMatcher& matcher = submap.matcher();
+  const int coarsest = std::min(options_.loop_closure_refinement_levels, matcher.levels()) - 1;
+  const ScanMatchResult refined = matcher.MatchLevels(node.points_sensor, coarse.T_map_sensor, coarsest, 0);
   if (!refined.usable()) return std::nullopt;
   const Pose2D correction = coarse.T_map_sensor.inverse() * refined.T_map_sensor;
   if (correction.translation().norm() > options_.max_refinement_correction_m) return std::nullopt;

@@ -72,6 +72,12 @@ struct SlamBackEndOptions {
   double loop_closure_max_residual_sigmas = 100.0;
   /// A refined loop closure that moves farther than this from the branch-and-bound pose is rejected.
   double max_refinement_correction_m = 0.3;
+  /// The refinement matches on this many of the submap's finest pyramid levels, from the branch-and-bound
+  /// pose (already within a cell of the optimum). The whole pyramid (3 levels; the coarsest 4× the cell)
+  /// let refinements slide 0.1-0.25 m along corridors; 2 levels: CSAIL all 0.0306 → 0.0297 m, long
+  /// 0.0465 → 0.0460 m, relocalisation 79.6 → 82.3 % on the map it makes, the 33 drifting logs unchanged
+  /// but aces@B 0.375 → 0.334 m (docs/BENCHMARKS.md §9.8).
+  int loop_closure_refinement_levels = 2;
   /// Optimise after every n new nodes (and at Finish()).
   int optimize_every_n_nodes = 30;
   /// Drop each node's scan points once its loop-closure search is done (they are not read again), so that

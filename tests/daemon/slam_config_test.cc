@@ -25,6 +25,7 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   options.back_end.loop_closure_loss = LoopClosureLoss::kCauchy;
   options.back_end.loop_closure_max_residual_sigmas = 3.0;
   options.back_end.tracked_loop_closure_path_m = 0.0;
+  options.back_end.loop_closure_refinement_levels = 3;
   options.back_end.tracked_window_m = 4.0;
   options.back_end.tracked_window_yaw_rad = 1.0;
   LocalisationConfig localisation;  // its defaults: localisation_config_test
@@ -55,6 +56,7 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(b.min_loop_node_separation, d.back_end.min_loop_node_separation);
   EXPECT_DOUBLE_EQ(b.max_refinement_correction_m, d.back_end.max_refinement_correction_m);
   EXPECT_DOUBLE_EQ(b.tracked_loop_closure_path_m, d.back_end.tracked_loop_closure_path_m);
+  EXPECT_EQ(b.loop_closure_refinement_levels, d.back_end.loop_closure_refinement_levels);
   EXPECT_DOUBLE_EQ(b.tracked_window_m, d.back_end.tracked_window_m);
   EXPECT_NEAR(b.tracked_window_yaw_rad, d.back_end.tracked_window_yaw_rad, kDegTolerance);
   EXPECT_DOUBLE_EQ(b.loop_closure.window_x_m, d.back_end.loop_closure.window_x_m);
