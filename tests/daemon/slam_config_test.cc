@@ -118,6 +118,8 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   EXPECT_THAT(read("submap_min_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_min_path_length_m")));
   EXPECT_THAT(read("loop_closure: {voxel_filter: {min_num_points: -3}}"),
               ElementsAre("slam.loop_closure.voxel_filter.min_num_points: must be >= 0"));
+  EXPECT_THAT(read("loop_closure: {refinement_levels: 0}"),
+              ElementsAre("slam: loop_closure_refinement_levels must be >= 1"));
   EXPECT_THAT(
       read("loop_closure: {tracked_window_m: -1}"),
       ElementsAre("slam: tracked_loop_closure_path_m, tracked_window_m and tracked_window_yaw_rad must be "

@@ -85,8 +85,6 @@ TEST(BranchAndBoundScanMatcher, FindsAKnownOffset) {
   EXPECT_LT(result.diagnostics.nodes_visited, result.diagnostics.candidates / 20);
 }
 
-// Over many random cases (grids, poses, windows, depths), branch and bound returns the same score as scoring
-// every candidate: no block holding the optimum is pruned.
 // The window of the call instead of the options' (the back-end's tracked searches): the same optimum when
 // the truth lies inside it, a much smaller search, and nothing outside it.
 TEST(BranchAndBoundScanMatcher, MatchInWindowSearchesOnlyItsOwnWindow) {
@@ -112,6 +110,8 @@ TEST(BranchAndBoundScanMatcher, MatchInWindowSearchesOnlyItsOwnWindow) {
   }
 }
 
+// Over many random cases (grids, poses, windows, depths), branch and bound returns the same score as scoring
+// every candidate: no block holding the optimum is pruned.
 TEST(BranchAndBoundScanMatcher, NeverPrunesTheOptimum) {
   const auto world = testing::SyntheticWorld::Room();
   std::mt19937 rng(42);
