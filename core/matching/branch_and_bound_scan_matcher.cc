@@ -91,9 +91,8 @@ BranchAndBoundScanMatcher::BranchAndBoundScanMatcher(const ProbabilityGrid& grid
 
 BranchAndBoundResult BranchAndBoundScanMatcher::Match(const Pose2D& initial_T_map_sensor,
                                                       std::span<const Eigen::Vector2d> points_sensor) const {
-  return Run(MakeWindow(initial_T_map_sensor, points_sensor, options_.window_x_m, options_.window_y_m,
-                        options_.window_yaw_rad),
-             points_sensor, /*exhaustive=*/false);
+  return MatchInWindow(initial_T_map_sensor, points_sensor, options_.window_x_m, options_.window_y_m,
+                       options_.window_yaw_rad);
 }
 
 BranchAndBoundResult BranchAndBoundScanMatcher::MatchInWindow(const Pose2D& initial_T_map_sensor,
