@@ -63,6 +63,8 @@ slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; 
   scans_per_submap: 120        # a submap holds at least this many inserted scans ...
   submap_min_path_length_m: 0.0  # ... and this much path (0: scans alone; BENCHMARKS §9.5); two active submaps overlap by half
   max_scans_per_submap: 600    # ... but finishes at this many scans whatever its path (a robot standing still)
+  submap_max_path_length_m: 40.0  # ... and once it spans this much path, with fewer scans (0: off; BENCHMARKS §9.9)
+  min_scans_per_submap: 10     # ... but never with fewer than this many
   pose_graph:                  # constraint standard deviations (information = 1/σ²)
     intra_submap_sigma_m: 0.03      # scan -> submap, from the front-end's match
     intra_submap_sigma_deg: 0.401

@@ -38,6 +38,14 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
   if (options->default_submap_min_path_length_m > 0.0 &&
       options->default_max_scans_per_submap < options->default_scans_per_submap)
     fields.Error("max_scans_per_submap", "must be >= scans_per_submap");
+  fields.Read("submap_max_path_length_m", &options->default_submap_max_path_length_m);
+  if (!(options->default_submap_max_path_length_m >= 0.0))
+    fields.Error("submap_max_path_length_m", "must be >= 0");
+  else if (options->default_submap_max_path_length_m > 0.0 &&
+           options->default_submap_max_path_length_m < options->default_submap_min_path_length_m)
+    fields.Error("submap_max_path_length_m", "must be >= submap_min_path_length_m");
+  fields.Read("min_scans_per_submap", &options->default_min_scans_per_submap);
+  if (options->default_min_scans_per_submap < 2) fields.Error("min_scans_per_submap", "must be >= 2");
   SlamBackEndOptions& b = options->back_end;
   YamlFields graph = fields.Child("pose_graph");
   graph.Read("intra_submap_sigma_m", &b.intra_submap_sigma_m);

@@ -20,6 +20,8 @@ FrontEndOptions SlamSystem::WithSubmaps(const SlamSystemOptions& options) {
     front_end.submaps.scans_per_submap = options.default_scans_per_submap;
     front_end.submaps.min_path_length_m = options.default_submap_min_path_length_m;
     front_end.submaps.max_scans_per_submap = options.default_max_scans_per_submap;
+    front_end.submaps.max_path_length_m = options.default_submap_max_path_length_m;
+    front_end.submaps.min_scans_per_submap = options.default_min_scans_per_submap;
   }
   return front_end;
 }

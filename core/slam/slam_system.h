@@ -18,12 +18,17 @@ struct SlamSystemOptions {
   SlamBackEndOptions back_end;
   /// Each submap holds at least this many scans and this much path (SubmapOptions), up to the cap. 120 scans
   /// were chosen on intel (ATE 9.9 m with 60, 7.4 m with 120). A path of 40-70 m with 30 scans is better on
-  /// the drifting logs but not yet the default (no loop closure in the CSAIL prefix test, and CSAIL
-  /// relocalisation makes one wrong match; saves while mapping hold the active submaps since 2026-12-22):
-  /// docs/BENCHMARKS.md §9.5.
+  /// the drifting logs but not the default (no loop closure in the CSAIL prefix test, and CSAIL
+  /// relocalisation makes one wrong match): docs/BENCHMARKS.md §9.5.
   int default_scans_per_submap = 120;
   double default_submap_min_path_length_m = 0.0;
   int default_max_scans_per_submap = 600;
+  /// ... but a submap finishes once it spans 40 m of path (with at least 10 scans): on intel and aces, whose
+  /// scans are ~0.5-1 m apart, 120 scans spanned 66-88 m, and the drift inside one rigid submap stayed in
+  /// the map. 40 m: the 33 drifting logs 24 → 29 below 0.5 m ATE, 18 held-out ones 13 → 15; CSAIL and
+  /// freiburg-079 (120 scans span ~24 m) are unchanged (docs/BENCHMARKS.md §9.9).
+  double default_submap_max_path_length_m = 40.0;
+  int default_min_scans_per_submap = 10;
 
   std::string Validate() const;
 };

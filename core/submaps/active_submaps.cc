@@ -11,6 +11,10 @@ std::string SubmapOptions::Validate() const {
   if (!(min_path_length_m >= 0.0)) return "submaps.min_path_length_m must be >= 0";
   if (min_path_length_m > 0.0 && max_scans_per_submap < scans_per_submap)
     return "submaps.max_scans_per_submap must be >= scans_per_submap";
+  if (!(max_path_length_m >= 0.0)) return "submaps.max_path_length_m must be >= 0";
+  if (max_path_length_m > 0.0 && max_path_length_m < min_path_length_m)
+    return "submaps.max_path_length_m must be >= min_path_length_m";
+  if (min_scans_per_submap < 2) return "submaps.min_scans_per_submap must be >= 2";
   return grid.Validate();
 }
 
@@ -25,6 +29,9 @@ const ScanToMapMatcher* ActiveSubmaps::matching_map() const {
 
 bool ActiveSubmaps::Holds(const Submap& submap, int divisor) const {
   const auto scans = [divisor](int n) { return static_cast<std::size_t>(n / divisor); };
+  if (options_.max_path_length_m > 0.0 && submap.path_length_m() >= options_.max_path_length_m / divisor &&
+      submap.num_scans() >= scans(options_.min_scans_per_submap))
+    return true;
   if (submap.num_scans() < scans(options_.scans_per_submap)) return false;
   if (options_.min_path_length_m <= 0.0) return true;
   return submap.path_length_m() >= options_.min_path_length_m / divisor ||

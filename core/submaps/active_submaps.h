@@ -29,6 +29,13 @@ struct SubmapOptions {
   /// ... but a submap finishes at this many scans whatever its path (a robot that stands still keeps
   /// inserting on the motion filter's time limit). Used only with min_path_length_m > 0; >= scans_per_submap.
   int max_scans_per_submap = 600;
+  /// With this > 0 a submap also finishes once it spans this much path (and the next one starts at half of
+  /// it), even with fewer than scans_per_submap scans, as long as it holds min_scans_per_submap: where scans
+  /// come ~1 m apart, 120 scans span ~90 m of corridor, and the drift inside one rigid submap is what the
+  /// pose graph cannot bend. 0: no limit. >= min_path_length_m; min_scans_per_submap >= 2 (above
+  /// scans_per_submap it never binds: the count finishes the submap first).
+  double max_path_length_m = 0.0;
+  int min_scans_per_submap = 10;
   /// The occupancy grid kept per submap for branch-and-bound loop closure.
   OccupancyGridOptions grid;
 

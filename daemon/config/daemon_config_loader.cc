@@ -318,6 +318,8 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
   out << "slam: {scans_per_submap: " << c.slam.default_scans_per_submap
       << ", submap_min_path_length_m: " << c.slam.default_submap_min_path_length_m
       << ", max_scans_per_submap: " << c.slam.default_max_scans_per_submap
+      << ", submap_max_path_length_m: " << c.slam.default_submap_max_path_length_m
+      << ", min_scans_per_submap: " << c.slam.default_min_scans_per_submap
       << ", pose_graph: {intra_submap_sigma_m: " << b.intra_submap_sigma_m
       << ", loop_closure_sigma_m: " << b.loop_closure_sigma_m
       << ", loop_closure_loss_scale: " << b.loop_closure_loss_scale

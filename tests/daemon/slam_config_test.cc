@@ -20,6 +20,8 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   options.default_scans_per_submap = 7;  // the file must set them back
   options.default_submap_min_path_length_m = 3.0;
   options.default_max_scans_per_submap = 9;
+  options.default_submap_max_path_length_m = 5.0;
+  options.default_min_scans_per_submap = 3;
   options.back_end.loop_closure.min_score = 0.9;
   options.back_end.odometry_sigma_rad_per_m = 1.0;
   options.back_end.loop_closure_loss = LoopClosureLoss::kCauchy;
@@ -36,6 +38,8 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(options.default_scans_per_submap, d.default_scans_per_submap);
   EXPECT_DOUBLE_EQ(options.default_submap_min_path_length_m, d.default_submap_min_path_length_m);
   EXPECT_EQ(options.default_max_scans_per_submap, d.default_max_scans_per_submap);
+  EXPECT_DOUBLE_EQ(options.default_submap_max_path_length_m, d.default_submap_max_path_length_m);
+  EXPECT_EQ(options.default_min_scans_per_submap, d.default_min_scans_per_submap);
   EXPECT_DOUBLE_EQ(b.intra_submap_sigma_m, d.back_end.intra_submap_sigma_m);
   EXPECT_NEAR(b.intra_submap_sigma_rad, d.back_end.intra_submap_sigma_rad, kDegTolerance);
   EXPECT_DOUBLE_EQ(b.loop_closure_sigma_m, d.back_end.loop_closure_sigma_m);
@@ -115,6 +119,12 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
               ElementsAre("slam.submap_min_path_length_m: must be >= 0"));
   EXPECT_THAT(read("{submap_min_path_length_m: 40, scans_per_submap: 50, max_scans_per_submap: 49}"),
               ElementsAre("slam.max_scans_per_submap: must be >= scans_per_submap"));
+  EXPECT_THAT(read("submap_max_path_length_m: -1"),
+              ElementsAre("slam.submap_max_path_length_m: must be >= 0"));
+  EXPECT_THAT(read("submap_min_path_length_m: 50"),
+              ElementsAre("slam.submap_max_path_length_m: must be >= submap_min_path_length_m"));
+  EXPECT_THAT(read("{submap_min_path_length_m: 50, submap_max_path_length_m: 0}"), IsEmpty());
+  EXPECT_THAT(read("min_scans_per_submap: 1"), ElementsAre("slam.min_scans_per_submap: must be >= 2"));
   EXPECT_THAT(read("submap_min_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_min_path_length_m")));
   EXPECT_THAT(read("loop_closure: {voxel_filter: {min_num_points: -3}}"),
               ElementsAre("slam.loop_closure.voxel_filter.min_num_points: must be >= 0"));

@@ -146,6 +146,57 @@ TEST(ActiveSubmapsByPath, ARobotStandingStillFinishesSubmapsAtTheCap) {
   EXPECT_EQ(cuts.finished_scans, (std::vector<std::size_t>{10, 10, 10, 10}));
 }
 
+TEST(SubmapOptions, RejectsANegativeMaximumPathOneBelowTheMinimumAndTooFewScans) {
+  SubmapOptions options;
+  options.scans_per_submap = 6;
+  options.max_path_length_m = -1.0;
+  EXPECT_NE(options.Validate(), "");
+  options.max_path_length_m = 2.0;
+  options.min_path_length_m = 3.0;
+  EXPECT_NE(options.Validate(), "");
+  options.min_path_length_m = 0.0;
+  options.min_scans_per_submap = 1;
+  EXPECT_NE(options.Validate(), "");
+  options.min_scans_per_submap = 2;
+  EXPECT_EQ(options.Validate(), "");
+}
+
+TEST(ActiveSubmapsByPath, SparseScansFinishAtTheMaximumPathBeforeTheScanCount) {
+  SubmapOptions options;
+  options.scans_per_submap = 12;
+  options.max_path_length_m = 2.0;
+  options.min_scans_per_submap = 3;
+  // 0.5 m apart: 5 scans span 2.0 m, so a submap finishes with 5 scans instead of 12, and the next starts
+  // once the newer one spans 1.0 m (3 scans) instead of holding 6.
+  const SubmapCuts cuts = CutsAlongX(options, 0.5, 20);
+  EXPECT_EQ(cuts.started_at, (std::vector<int>{0, 3, 6, 9, 12, 15, 18}));
+  EXPECT_EQ(cuts.finished_scans, (std::vector<std::size_t>(6, 5)));
+}
+
+TEST(ActiveSubmapsByPath, TheMaximumPathNeverFinishesASubmapBelowItsMinimumScans) {
+  SubmapOptions options;
+  options.scans_per_submap = 12;
+  options.max_path_length_m = 2.0;
+  options.min_scans_per_submap = 6;
+  // 1 m apart: the path is reached at 3 scans, but a submap needs 6 (and 3 before the next one starts).
+  const SubmapCuts cuts = CutsAlongX(options, 1.0, 16);
+  EXPECT_EQ(cuts.started_at, (std::vector<int>{0, 3, 6, 9, 12, 15}));
+  EXPECT_EQ(cuts.finished_scans, (std::vector<std::size_t>(4, 6)));
+}
+
+TEST(ActiveSubmapsByPath, DenseScansFinishByTheScanCountBeforeTheMaximumPath) {
+  SubmapOptions by_scans;
+  by_scans.scans_per_submap = 6;
+  SubmapOptions by_path = by_scans;
+  by_path.max_path_length_m = 2.0;
+  by_path.min_scans_per_submap = 3;
+  // 0.125 m apart: 6 scans span 0.625 m, far below the maximum.
+  const SubmapCuts with_path = CutsAlongX(by_path, 0.125, 30);
+  const SubmapCuts without = CutsAlongX(by_scans, 0.125, 30);
+  EXPECT_EQ(with_path.started_at, without.started_at);
+  EXPECT_EQ(with_path.finished_scans, without.finished_scans);
+}
+
 TEST(FrontEndWithSubmaps, TracksAndReportsFinishedSubmaps) {
   const auto world = testing::SyntheticWorld::Room();
   FrontEndOptions options;
