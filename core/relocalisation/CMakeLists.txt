@@ -8,6 +8,7 @@ add_library(wsdf_relocalisation STATIC
   ../localisation/bow_relocalisation_candidate_source.cc
   ../localisation/saved_submap_appearance.cc
   bow_database.cc
+  bow_loop_closure_proposer.cc
   bow_vector.cc
   geometric_verifier.cc
   keypoint_quadtree.cc

@@ -129,6 +129,15 @@ std::size_t Relocaliser::AddSubmap(std::shared_ptr<const Submap> submap, const P
   return count;
 }
 
+bool Relocaliser::SetSubmapPose(int submap_id, const Pose2D& T_global_grid) {
+  for (const auto& entry : entries_) {
+    if (entry->submap->id() != submap_id) continue;
+    entry->T_global_grid = T_global_grid;
+    return true;
+  }
+  return false;
+}
+
 const Relocaliser::Entry* Relocaliser::FindEntry(int submap_id) const {
   // Entries are added in order, so the entry of a map index is found by a scan (few hundred).
   for (const auto& entry : entries_)
@@ -238,14 +247,30 @@ void Relocaliser::Decide(RelocalisationResult* result) const {
 RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
                                              std::span<const Eigen::Vector2d> points_sensor) const {
   const auto start = std::chrono::steady_clock::now();
+  SubmapAppearance query;
+  query.features = extractor_.Extract(query_map);
+  const double extract_ms = MsSince(start);
+  const auto bow_start = std::chrono::steady_clock::now();
+  query.bow = vocabulary_->Transform(query.features.descriptors);
+  const double bow_ms = MsSince(bow_start);
+  RelocalisationResult result = Relocalise(query, query_map, T_local_sensor, points_sensor);
+  result.diagnostics.extract_ms = extract_ms;
+  result.diagnostics.bow_ms += bow_ms;
+  result.diagnostics.total_ms = MsSince(start);
+  return result;
+}
+
+RelocalisationResult Relocaliser::Relocalise(const SubmapAppearance& query_appearance,
+                                             const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
+                                             std::span<const Eigen::Vector2d> points_sensor) const {
+  const auto start = std::chrono::steady_clock::now();
   RelocalisationResult result;
   RelocalisationDiagnostics& diagnostics = result.diagnostics;
-  const SubmapFeatures features = extractor_.Extract(query_map);
+  const SubmapFeatures& features = query_appearance.features;
   diagnostics.query_features = features.descriptors.size();
-  diagnostics.extract_ms = MsSince(start);
   const auto bow_start = std::chrono::steady_clock::now();
-  const BowVector bow = vocabulary_->Transform(features.descriptors);
-  const std::vector<BowCandidate> ranked = database_.Query(bow, static_cast<std::size_t>(options_.top_k));
+  const std::vector<BowCandidate> ranked =
+      database_.Query(query_appearance.bow, static_cast<std::size_t>(options_.top_k));
   diagnostics.bow_ms = MsSince(bow_start);
   std::vector<const Entry*> entries;
   for (const BowCandidate& c : ranked) {

@@ -151,6 +151,13 @@ class Relocaliser {
   /// from its last scan).
   RelocalisationResult Relocalise(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
                                   std::span<const Eigen::Vector2d> points_sensor) const;
+  /// The same for a query described before (by Describe(), or as Describe() does for `query_map`).
+  RelocalisationResult Relocalise(const SubmapAppearance& query_appearance, const ProbabilityGrid& query_map,
+                                  const Pose2D& T_local_sensor,
+                                  std::span<const Eigen::Vector2d> points_sensor) const;
+  /// Moves an added submap's grid frame (a map whose pose graph was optimised again); false if no submap
+  /// of that id was added. Not thread-safe.
+  bool SetSubmapPose(int submap_id, const Pose2D& T_global_grid);
   /// Cartographer's way, for comparison: full-window branch and bound over every submap, same decision.
   RelocalisationResult RelocaliseBruteForce(std::span<const Eigen::Vector2d> points_sensor) const;
 

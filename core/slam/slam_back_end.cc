@@ -67,14 +67,17 @@ std::size_t SlamBackEnd::ProcessQueue() {
   std::vector<SlamNode> queue;
   queue.swap(queue_);
   for (SlamNode& node : queue) {
+    const std::size_t finished_before = finished_.size();
     AddToGraph(std::move(node));
     const std::size_t index = nodes_.size() - 1;
+    const bool query = proposer_ != nullptr && search_enabled_ && finished_.size() > finished_before;
+    if (query) pending_appearance_.push_back({index, finished_.size() - 1});
     const bool due = index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0;
     if (due && search_enabled_) {
       pending_searches_.push_back(index);  // its points are released once the batch has run
     } else {
       if (due) ++stats_.searches_skipped;
-      ReleasePoints(index);
+      if (!query) ReleasePoints(index);
     }
     if (++nodes_since_optimization_ >= static_cast<std::size_t>(options_.optimize_every_n_nodes)) {
       RunPendingSearches();
@@ -197,7 +200,51 @@ void SlamBackEnd::FindLoopClosureCandidates(std::size_t node_index,
   }
 }
 
+void SlamBackEnd::RunAppearanceQueries() {
+  for (const AppearanceQuery& query : pending_appearance_) {
+    // The database holds the submaps that finished far enough before the node (as for the searches by
+    // distance); finished_ is in finishing order, which is the order of their last nodes.
+    while (proposer_added_ < finished_.size() &&
+           finished_[proposer_added_].last_node +
+                   static_cast<std::size_t>(options_.min_loop_node_separation) <=
+               query.node_index) {
+      const std::shared_ptr<const Submap>& submap = finished_[proposer_added_].submap;
+      proposer_->AddSubmap(submap, T_global_grid(*submap));
+      ++proposer_added_;
+    }
+    const Node& node = nodes_[query.node_index];
+    ++stats_.appearance_queries;
+    const std::optional<LoopClosureProposal> proposal = proposer_->Propose(
+        finished_[query.finished_index].submap, node.T_local_base * node.T_base_sensor, node.points_sensor);
+    if (!proposal.has_value()) continue;
+    ++stats_.appearance_proposals;
+    const FinishedSubmap* candidate = nullptr;
+    for (std::size_t i = 0; i < proposer_added_ && candidate == nullptr; ++i)
+      if (finished_[i].submap->id() == proposal->submap_id) candidate = &finished_[i];
+    assert(candidate != nullptr && "a proposal names a submap in the database");
+    const Pose2D initial_T_grid_sensor =
+        T_global_grid(*candidate->submap).inverse() * proposal->T_global_sensor;
+    const std::optional<Pose2D> T_submap_base =
+        MatchLoopClosureFrom(query.node_index, *candidate, initial_T_grid_sensor, true);
+    ++stats_.loop_closures_tried;
+    ++stats_.tracked_searches;
+    if (!T_submap_base.has_value()) {
+      ++stats_.loop_closures_rejected;
+      continue;
+    }
+    ++stats_.loop_closures_accepted;
+    ++stats_.appearance_closures;
+    AddLoopClosure(query.node_index, candidate->submap->id(), *T_submap_base);
+  }
+  for (const AppearanceQuery& query : pending_appearance_)
+    if (std::find(pending_searches_.begin(), pending_searches_.end(), query.node_index) ==
+        pending_searches_.end())
+      ReleasePoints(query.node_index);
+  pending_appearance_.clear();
+}
+
 void SlamBackEnd::RunPendingSearches() {
+  RunAppearanceQueries();
   if (pending_searches_.empty()) return;
   std::vector<LoopClosureSearch> searches;
   for (const std::size_t node_index : pending_searches_) FindLoopClosureCandidates(node_index, &searches);
@@ -223,9 +270,17 @@ void SlamBackEnd::RunPendingSearches() {
 std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate,
                                                     bool tracked) const {
   const Node& node = nodes_[node_index];
-  const Submap& submap = *candidate.submap;
   const Pose2D T_global_sensor = graph_->ScanPose(ScanNode(node.id)) * node.T_base_sensor;
-  const Pose2D initial_T_grid_sensor = T_global_grid(submap).inverse() * T_global_sensor;
+  return MatchLoopClosureFrom(node_index, candidate,
+                              T_global_grid(*candidate.submap).inverse() * T_global_sensor, tracked);
+}
+
+std::optional<Pose2D> SlamBackEnd::MatchLoopClosureFrom(std::size_t node_index,
+                                                        const FinishedSubmap& candidate,
+                                                        const Pose2D& initial_T_grid_sensor,
+                                                        bool tracked) const {
+  const Node& node = nodes_[node_index];
+  const Submap& submap = *candidate.submap;
   const BranchAndBoundResult coarse =
       tracked ? candidate.matcher->MatchInWindow(initial_T_grid_sensor, node.coarse_points_sensor,
                                                  options_.tracked_window_m, options_.tracked_window_m,
@@ -289,6 +344,8 @@ void SlamBackEnd::Optimize() {
     }
   }
   T_global_local_ = GlobalFromLocal(graph_->ScanPose(ScanNode(nodes_.back().id)), nodes_.back().T_local_base);
+  for (std::size_t i = 0; i < proposer_added_; ++i)
+    proposer_->SetSubmapPose(finished_[i].submap->id(), T_global_grid(*finished_[i].submap));
   // The closures this solution kept, for the tracked searches of the next batches.
   for (std::optional<std::size_t>& last : submap_last_closure_node_) last.reset();
   for (const PoseGraphConstraint& c : graph_->constraints()) {

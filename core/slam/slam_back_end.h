@@ -14,6 +14,7 @@
 #include "core/common/sensor_time.h"
 #include "core/matching/adaptive_voxel_filter.h"
 #include "core/matching/branch_and_bound_scan_matcher.h"
+#include "core/slam/loop_closure_proposer.h"
 #include "core/submaps/submap.h"
 
 namespace wsdf {
@@ -129,6 +130,11 @@ struct SlamBackEndStats {
   std::size_t tracked_searches = 0;  ///< Of the tried, run in the small window (tracked_loop_closure_path_m).
   std::size_t searches_skipped = 0;  ///< Nodes due a search while searching was off (a back-end behind).
   std::size_t loop_closures_disabled = 0;  ///< Accepted ones left out of the last optimisation (outliers).
+  /// With a LoopClosureProposer: the finished submaps looked up by appearance, the places it proposed, and
+  /// those the back-end's own search confirmed (also counted in loop_closures_tried / accepted / rejected).
+  std::size_t appearance_queries = 0;
+  std::size_t appearance_proposals = 0;
+  std::size_t appearance_closures = 0;
   std::size_t optimizations = 0;
   int optimizer_iterations = 0;
   double optimizer_solve_time_s = 0.0;  ///< Sum of Ceres' own solve times.
@@ -165,6 +171,13 @@ class SlamBackEnd {
   /// How the batch of loop-closure searches runs (default: one after the other on the calling thread). The
   /// jobs only read the back-end; the caller's ParallelFor may run them on other threads.
   void SetParallelFor(ParallelFor parallel_for) { parallel_for_ = std::move(parallel_for); }
+  /// Loop closures by appearance (none by default): every finished submap is looked up among the submaps
+  /// finished at least min_loop_node_separation nodes before, wherever the estimate has drifted to, and a
+  /// proposed place is searched like a tracked candidate (the small window around it, the same minimum
+  /// score and refinement) from the node that finished the submap. Set before the first node.
+  void SetLoopClosureProposer(std::shared_ptr<LoopClosureProposer> proposer) {
+    proposer_ = std::move(proposer);
+  }
 
   /// The correction for the front-end: local (front-end) frame to the optimised global frame.
   const Pose2D& T_global_local() const { return T_global_local_; }
@@ -205,6 +218,10 @@ class SlamBackEnd {
     std::vector<std::size_t> nodes;  // the nodes inserted into it (indices into nodes_), for the distance
   };
 
+  struct AppearanceQuery {
+    std::size_t node_index;      // the node that finished the submap
+    std::size_t finished_index;  // into finished_
+  };
   struct LoopClosureSearch {
     std::size_t node_index;
     std::size_t finished_index;           // into finished_
@@ -222,6 +239,11 @@ class SlamBackEnd {
   /// Branch and bound plus refinement for one search; const (it may run on any thread).
   std::optional<Pose2D> MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate,
                                          bool tracked) const;
+  /// The same from a given pose of the scan's sensor in the submap's grid frame.
+  std::optional<Pose2D> MatchLoopClosureFrom(std::size_t node_index, const FinishedSubmap& candidate,
+                                             const Pose2D& initial_T_grid_sensor, bool tracked) const;
+  /// The appearance queries of pending_appearance_, one after the other in node order.
+  void RunAppearanceQueries();
   /// A loop-closure constraint of node `node` (index into nodes_) to submap `submap_id`, with the closures'
   /// standard deviations.
   void AddLoopClosure(std::size_t node, int submap_id, const Pose2D& T_submap_base);
@@ -244,6 +266,9 @@ class SlamBackEnd {
   std::size_t nodes_since_optimization_ = 0;
   bool search_enabled_ = true;
   std::vector<std::size_t> pending_searches_;  // nodes whose search waits for the batch
+  std::shared_ptr<LoopClosureProposer> proposer_;
+  std::vector<AppearanceQuery> pending_appearance_;
+  std::size_t proposer_added_ = 0;  // finished_[0, proposer_added_) are in the proposer's database
   ParallelFor parallel_for_ = RunSerially;
   SlamBackEndStats stats_;
 };

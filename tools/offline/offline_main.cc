@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/localisation/saved_submap_appearance.h"
+#include "core/relocalisation/bow_loop_closure_proposer.h"
 #include "daemon/files/output_set.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/files/vocabulary_file.h"
@@ -93,6 +94,10 @@ void PrintSlamSummary(const wsdf::SlamOfflineRunner& runner, const wsdf::Offline
       "(candidates over budget %zu; %zu searched in the tracked window)\n",
       b.loop_closures_tried, b.loop_closures_accepted, b.loop_closures_rejected, b.loop_closures_disabled,
       b.candidates_skipped, b.tracked_searches);
+  if (b.appearance_queries > 0) {
+    std::printf("by appearance     %zu submaps looked up, %zu places proposed, %zu loop closures accepted\n",
+                b.appearance_queries, b.appearance_proposals, b.appearance_closures);
+  }
   std::printf("back-end wall     %.3f s (optimisation %.3f s, constraint search %.3f s)\n", s.back_end_wall_s,
               s.optimization_wall_s, s.constraint_search_wall_s);
   std::printf(
@@ -142,6 +147,13 @@ int main(int argc, char** argv) {
          "of words in this vocabulary, e.g. config/vocabulary/wsdf-orb-k10d3.voc), so that "
          "--localise --relocalise-vocabulary with the same vocabulary need not describe the map again")
       ->needs(save_state_option)
+      ->check(CLI::ExistingFile);
+  std::string loop_closure_vocabulary;
+  app.add_option("--loop-closure-vocabulary", loop_closure_vocabulary,
+                 "with --slam: also look every finished submap up by appearance in this bag-of-words "
+                 "vocabulary (e.g. config/vocabulary/wsdf-orb-k10d3.voc), so that loops are closed "
+                 "wherever the estimate has drifted to")
+      ->needs(slam_flag)
       ->check(CLI::ExistingFile);
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
   app.add_option(
@@ -236,6 +248,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wsdf-offline: --state-vocabulary: %s\n", error.c_str());
     return 2;
   }
+  std::shared_ptr<const wsdf::Vocabulary> proposal_vocabulary;
+  if (!loop_closure_vocabulary.empty() &&
+      !(proposal_vocabulary = wsdf::LoadVocabularyFile(loop_closure_vocabulary, &error))) {
+    std::fprintf(stderr, "wsdf-offline: --loop-closure-vocabulary: %s\n", error.c_str());
+    return 2;
+  }
   if (localise.enabled()) {
     return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,
                                     summary_json, &outputs);
@@ -251,6 +269,10 @@ int main(int argc, char** argv) {
       };
   wsdf::OfflineRunner runner(options, max_scans);
   wsdf::SlamOfflineRunner slam_runner(slam_options, max_scans, threads);
+  if (proposal_vocabulary) {
+    slam_runner.SetLoopClosureProposer(std::make_shared<wsdf::BowLoopClosureProposer>(
+        proposal_vocabulary, wsdf::BowLoopClosureProposer::DefaultOptions()));
+  }
   wsdf::SlamState state;
   if (slam)
     slam_runner.Run(log, on_scan, save_state.empty() ? nullptr : &state);

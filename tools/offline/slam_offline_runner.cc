@@ -40,6 +40,7 @@ void SlamOfflineRunner::Run(
   const auto run_start = std::chrono::steady_clock::now();
   FrontEnd front_end(SlamSystem::WithSubmaps(options_));
   SlamBackEnd back_end(options_.back_end);
+  back_end.SetLoopClosureProposer(proposer_);
   std::optional<runtime::WorkerPool> pool;
   if (threads_ > 1) {
     pool.emplace(threads_);
@@ -184,7 +185,10 @@ nlohmann::json SlamOfflineRunner::SummaryJson() const {
             {"rejected", s.loop_closures_rejected},
             {"disabled", s.loop_closures_disabled},
             {"candidates_skipped", s.candidates_skipped},
-            {"tracked_searches", s.tracked_searches}}},
+            {"tracked_searches", s.tracked_searches},
+            {"appearance_queries", s.appearance_queries},
+            {"appearance_proposals", s.appearance_proposals},
+            {"appearance_accepted", s.appearance_closures}}},
           {"optimizations", s.optimizations},
           {"optimizer_iterations", s.optimizer_iterations},
           {"back_end_wall_s", slam_report_.back_end_wall_s},

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -40,6 +41,11 @@ class SlamOfflineRunner {
   /// `threads` ≥ 1 (1: everything on the calling thread).
   SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans, int threads = 1);
 
+  /// Loop closures by appearance (SlamBackEnd::SetLoopClosureProposer) in the next Run; none by default.
+  void SetLoopClosureProposer(std::shared_ptr<LoopClosureProposer> proposer) {
+    proposer_ = std::move(proposer);
+  }
+
   /// Runs the log; when `state` is given, it receives the map (SlamSystem::ExportState()) at the end.
   void Run(const carmen::CarmenLog& log,
            const std::function<void(std::size_t, std::size_t, const FrontEndResult&)>& on_scan,
@@ -59,6 +65,7 @@ class SlamOfflineRunner {
   SlamSystemOptions options_;
   std::size_t max_scans_;
   int threads_;
+  std::shared_ptr<LoopClosureProposer> proposer_;
   std::vector<StampedPose2D> trajectory_;
   std::vector<std::size_t> node_log_index_;  // log scan index of each node
   std::vector<Pose2D> node_poses_;           // optimised, after Run

@@ -5,7 +5,6 @@
 #include <memory>
 #include <vector>
 
-#include "core/relocalisation/submap_feature_extractor.h"
 #include "core/relocalisation/vocabulary.h"
 #include "core/slam/slam_state.h"
 #include "tests/core/relocalisation/relocalisation_test_world.h"
@@ -22,23 +21,15 @@ struct TestMap {
 
 inline const TestMap& DistinctRoomsMap() {
   static const TestMap map = [] {
+    RoomSubmaps rooms = BuildRoomSubmaps(DistinctRooms(kRooms, kSpacingM), kRooms, kSpacingM);
     TestMap m;
-    const SyntheticWorld world = DistinctRooms(kRooms, kSpacingM);
-    std::vector<std::vector<OrbDescriptor>> documents;
-    const SubmapFeatureExtractor extractor{SubmapFeatureOptions{}};
-    for (int r = 0; r < kRooms; ++r) {
-      auto submap =
-          SubmapFromScans(world, r, PosesInRoom(Eigen::Vector2d(r * kSpacingM + 4.0, 3.0), 8, 0.1 * r));
-      documents.push_back(extractor.Extract(ProbabilityGrid::FromOccupancyGrid(submap->grid())).descriptors);
+    for (std::shared_ptr<const Submap>& submap : rooms.submaps) {
       SlamStateSubmap saved;
       saved.T_global_submap = submap->T_local_submap();  // so that T_global_grid() is the identity
       saved.submap = std::move(submap);
       m.state.submaps.push_back(std::move(saved));
     }
-    VocabularyOptions options;
-    options.branching = 8;
-    options.depth = 3;
-    m.vocabulary = std::make_shared<Vocabulary>(Vocabulary::Train(documents, options));
+    m.vocabulary = std::move(rooms.vocabulary);
     return m;
   }();
   return map;

@@ -10,9 +10,12 @@
 
 #include "core/common/pose2d.h"
 #include "core/front_end/scan_filter.h"
+#include "core/matching/probability_grid.h"
 #include "core/matching/wsdf_lm_matcher.h"
 #include "core/relocalisation/orb_descriptor.h"
 #include "core/relocalisation/query_map_builder.h"
+#include "core/relocalisation/submap_feature_extractor.h"
+#include "core/relocalisation/vocabulary.h"
 #include "core/submaps/submap.h"
 #include "tests/core/synthetic_world.h"
 
@@ -96,6 +99,30 @@ inline std::shared_ptr<const Submap> SubmapFromScans(const SyntheticWorld& world
   }
   submap->Finish();
   return submap;
+}
+
+/// One submap per room of `world` (ids 0, 1, ...), and a vocabulary trained on the same submaps (a closed
+/// world).
+struct RoomSubmaps {
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  std::shared_ptr<const Vocabulary> vocabulary;
+};
+
+inline RoomSubmaps BuildRoomSubmaps(const SyntheticWorld& world, int rooms, double spacing_m) {
+  RoomSubmaps map;
+  std::vector<std::vector<OrbDescriptor>> documents;
+  const SubmapFeatureExtractor extractor{SubmapFeatureOptions{}};
+  for (int r = 0; r < rooms; ++r) {
+    map.submaps.push_back(
+        SubmapFromScans(world, r, PosesInRoom(Eigen::Vector2d(r * spacing_m + 4.0, 3.0), 8, 0.1 * r)));
+    documents.push_back(
+        extractor.Extract(ProbabilityGrid::FromOccupancyGrid(map.submaps.back()->grid())).descriptors);
+  }
+  VocabularyOptions options;
+  options.branching = 8;
+  options.depth = 3;
+  map.vocabulary = std::make_shared<Vocabulary>(Vocabulary::Train(documents, options));
+  return map;
 }
 
 /// A query window: scans along a short path with perfect odometry.

@@ -15,27 +15,10 @@ namespace {
 
 constexpr double kSpacingM = 40.0;
 
-struct TestMap {
-  std::vector<std::shared_ptr<const Submap>> submaps;
-  std::shared_ptr<const Vocabulary> vocabulary;
-};
+using TestMap = testing::RoomSubmaps;
 
-// One submap per room, the vocabulary trained on the same submaps (a closed world).
 TestMap BuildMap(const testing::SyntheticWorld& world, int rooms) {
-  TestMap map;
-  std::vector<std::vector<OrbDescriptor>> documents;
-  const SubmapFeatureExtractor extractor{SubmapFeatureOptions{}};
-  for (int r = 0; r < rooms; ++r) {
-    map.submaps.push_back(testing::SubmapFromScans(
-        world, r, testing::PosesInRoom(Eigen::Vector2d(r * kSpacingM + 4.0, 3.0), 8, 0.1 * r)));
-    documents.push_back(
-        extractor.Extract(ProbabilityGrid::FromOccupancyGrid(map.submaps.back()->grid())).descriptors);
-  }
-  VocabularyOptions options;
-  options.branching = 8;
-  options.depth = 3;
-  map.vocabulary = std::make_shared<Vocabulary>(Vocabulary::Train(documents, options));
-  return map;
+  return testing::BuildRoomSubmaps(world, rooms, kSpacingM);
 }
 
 QueryMap Query(const testing::SyntheticWorld& world, const Pose2D& start) {

@@ -1,7 +1,10 @@
 #include "core/slam/slam_system.h"
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <random>
+#include <span>
 #include <thread>
 #include <vector>
 
@@ -24,6 +27,7 @@ struct LoopRun {
 struct BackEndSchedule {
   ParallelFor parallel_for;
   int work_every_n_scans = 1;
+  std::shared_ptr<LoopClosureProposer> proposer;  // loop closures by appearance, if any
 };
 
 // Two laps of a circle (radius 2.5 m) round the pillar of the synthetic room, with noisy ranges and odometry
@@ -45,6 +49,7 @@ LoopRun DriveTwoLaps(FrontEndKind kind, const std::function<void(SlamBackEnd&)>&
   options.back_end.loop_closure.window_yaw_rad = 0.2;
   SlamSystem slam(options);
   if (schedule.parallel_for) slam.mutable_back_end().SetParallelFor(schedule.parallel_for);
+  slam.mutable_back_end().SetLoopClosureProposer(schedule.proposer);
   std::mt19937 rng(7);
   std::normal_distribution<float> range_noise(0.0f, 0.01f);
   const Pose2D start(2.5, -1.5, 0.0);
@@ -121,11 +126,11 @@ TEST_P(SlamLoop, SearchesGiveTheSameGraphWhateverTheirScheduling) {
     jobs_run += count;
   };
   const LoopRun threaded = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
-                                        {threaded_reverse, 1});
+                                        {threaded_reverse, 1, nullptr});
   EXPECT_EQ(jobs_run, serial.stats.loop_closures_tried);
   ExpectIdenticalPoses(serial, threaded);
   const LoopRun batched = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
-                                       {threaded_reverse, 7});
+                                       {threaded_reverse, 7, nullptr});
   ExpectIdenticalPoses(serial, batched);
 }
 
@@ -160,6 +165,72 @@ TEST_P(SlamLoop, CandidatesAreSubmapsWithANodeNearTheScan) {
   EXPECT_GT(run.stats.finished_submaps, 3u);
   EXPECT_GE(run.stats.loop_closures_tried, 2 * run.stats.finished_submaps);
   EXPECT_GT(run.stats.loop_closures_accepted, 0u);
+}
+
+// A stand-in for the bag-of-words proposer: it proposes the oldest submap in its database, at the query's
+// pose in the front-end's local frame moved by `offset` (the local frame stays close to the truth on this
+// loop, and every submap of the small room sees all of it). It checks what the back-end hands it.
+class FakeProposer final : public LoopClosureProposer {
+ public:
+  explicit FakeProposer(const Pose2D& offset) : offset_(offset) {}
+
+  void AddSubmap(std::shared_ptr<const Submap> submap, const Pose2D& T_global_grid) override {
+    EXPECT_TRUE(submap->finished());
+    EXPECT_EQ(submap->id(), static_cast<int>(poses_.size())) << "submaps arrive in the order they finished";
+    poses_.push_back(T_global_grid);
+  }
+  void SetSubmapPose(int submap_id, const Pose2D& T_global_grid) override {
+    ASSERT_LT(static_cast<std::size_t>(submap_id), poses_.size());
+    poses_[static_cast<std::size_t>(submap_id)] = T_global_grid;
+  }
+  std::optional<LoopClosureProposal> Propose(std::shared_ptr<const Submap> query, const Pose2D& T_grid_sensor,
+                                             std::span<const Eigen::Vector2d> points_sensor) override {
+    EXPECT_TRUE(query->finished());
+    EXPECT_GE(query->id(), static_cast<int>(poses_.size())) << "a query is never in the database";
+    EXPECT_FALSE(points_sensor.empty());
+    ++queries;
+    if (poses_.empty()) return std::nullopt;
+    return LoopClosureProposal{0, T_grid_sensor * offset_, 1.0};
+  }
+
+  int queries = 0;
+
+ private:
+  Pose2D offset_;
+  std::vector<Pose2D> poses_;
+};
+
+// With no candidates by distance at all, the proposals alone close the loop, through the back-end's own
+// search around them.
+TEST_P(SlamLoop, ProposalsByAppearanceCloseTheLoopWithoutSearchesByDistance) {
+  const auto proposer = std::make_shared<FakeProposer>(Pose2D());
+  const LoopRun run = DriveTwoLaps(GetParam(), {}, 0.0, {{}, 1, proposer});
+  EXPECT_GT(run.stats.finished_submaps, 3u);
+  EXPECT_EQ(run.stats.appearance_queries, run.stats.finished_submaps);
+  EXPECT_EQ(proposer->queries, static_cast<int>(run.stats.appearance_queries));
+  EXPECT_GT(run.stats.appearance_proposals, 0u);
+  EXPECT_EQ(run.stats.appearance_closures, run.stats.appearance_proposals);
+  EXPECT_EQ(run.stats.loop_closures_accepted, run.stats.appearance_closures);  // none by distance
+  EXPECT_LT(MaxDistance(run.node_poses, run.node_truth), 0.08);
+}
+
+// A proposal 2 m and 60° off is beyond the back-end's small window round it: its search rejects every one.
+TEST_P(SlamLoop, WrongProposalsAreRejectedByTheBackEndsOwnSearch) {
+  const LoopRun run =
+      DriveTwoLaps(GetParam(), {}, 0.0, {{}, 1, std::make_shared<FakeProposer>(Pose2D(2.0, 0.0, 1.05))});
+  EXPECT_GT(run.stats.appearance_proposals, 0u);
+  EXPECT_EQ(run.stats.appearance_closures, 0u);
+  EXPECT_EQ(run.stats.loop_closures_rejected, run.stats.appearance_proposals);
+}
+
+TEST_P(SlamLoop, ProposalsGiveTheSameGraphWhateverTheScheduling) {
+  const LoopRun serial = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
+                                      {{}, 1, std::make_shared<FakeProposer>(Pose2D())});
+  ASSERT_GT(serial.stats.appearance_closures, 0u);
+  const LoopRun batched = DriveTwoLaps(GetParam(), {}, SlamBackEndOptions().loop_closure_search_distance_m,
+                                       {{}, 7, std::make_shared<FakeProposer>(Pose2D())});
+  ExpectIdenticalPoses(serial, batched);
+  EXPECT_EQ(serial.stats.appearance_closures, batched.stats.appearance_closures);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothFrontEnds, SlamLoop,

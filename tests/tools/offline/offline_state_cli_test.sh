@@ -70,6 +70,21 @@ expect 107 "--state-vocabulary requires --save-state" "$offline" "$log" --slam -
   --map "$tmp/run/m" --state-vocabulary "$vocabulary"
 nothing_in "$tmp/run"
 
+# --loop-closure-vocabulary: every finished submap is looked up by appearance (counted in the summary);
+# a file that is not a vocabulary is refused before the run, with nothing written; it needs --slam.
+"$offline" "$log" --slam --max-scans 1200 --trajectory "$tmp/lc.tum" --map "$tmp/lc" \
+  --loop-closure-vocabulary "$vocabulary" --summary-json "$tmp/lc.json" >"$tmp/out.txt"
+grep -q "by appearance .* submaps looked up" "$tmp/out.txt" || fail "no 'by appearance' line: $(cat "$tmp/out.txt")"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1]))['slam']['loop_closures']
+sys.exit(0 if d['appearance_queries'] > 0 and d['appearance_accepted'] <= d['appearance_proposals'] else 1)" \
+  "$tmp/lc.json" || fail "no appearance queries in the summary: $(cat "$tmp/lc.json")"
+expect 2 "--loop-closure-vocabulary: .*garbage\\.voc: not a wsdf vocabulary" "$offline" "$log" --slam \
+  --max-scans 20 --trajectory "$tmp/run/x.tum" --map "$tmp/run/m" --loop-closure-vocabulary "$tmp/garbage.voc"
+nothing_in "$tmp/run"
+expect 107 "--loop-closure-vocabulary requires --slam" "$offline" "$log" --trajectory "$tmp/run/x.tum" \
+  --map "$tmp/run/m" --loop-closure-vocabulary "$vocabulary"
+nothing_in "$tmp/run"
+
 # --localise writes no map, and --save-state needs --slam.
 expect 2 "--localise writes no map" "$offline" "$log" --load-state "$tmp/map.wsdfstate" --localise \
   --trajectory "$tmp/run/x.tum" --map "$tmp/run/m"
