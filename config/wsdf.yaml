@@ -10,8 +10,8 @@ front_end:
   odometry_prior_sigma_m: 0.6  # choose between the predictions' matches by cost + a prior around odometry (0: cost only)
   odometry_prior_sigma_deg: 5.73
   match_prior_translation_weight: 0.01  # odometry as a prior inside each match, per scan point and m² (0: off) ...
-  match_prior_rotation_weight: 0.0      # ... and per rad²: a corridor's axis is held at the odometry
-  match_prior_rotation_falloff_m: 0.0   # ... the rotation weight / (1 + odometry step / this)² (0: constant; BENCHMARKS §9.5)
+  match_prior_rotation_weight: 0.05     # ... and per rad²: a corridor's axis is held at the odometry
+  match_prior_rotation_falloff_m: 0.1   # ... the rotation weight / (1 + odometry step / this)² (0: constant; BENCHMARKS §9.5, §9.11)
   rotation_hypotheses_deg: [10.0, 20.0]  # also match from the odometry guess turned by ± these ([] off) ...
   rotation_hypotheses_min_motion_m: 0.3   # ... when odometry moved this far since the previous scan
   rotation_hypotheses_min_motion_deg: 8.594  # ... or turned this much

@@ -53,13 +53,18 @@ struct FrontEndOptions {
   /// scan point, per m² and rad²), so that a match cannot slide far along a direction the scan does not see
   /// (a corridor's axis) while the walls still decide across it. 0: off. The translation weight was chosen
   /// over 22 drifting variants of intel and aces (docs/BENCHMARKS.md §9.4: --slam logs below 0.5 m ATE
-  /// 8 → 17); rotation is left to the geometry and the rotation hypotheses below.
+  /// 8 → 17). The rotation weight is for a scan that did not move and falls with the step (below): 0.05
+  /// at a standstill, 0.0125 at 0.1 m, 0.0004 at 1 m, where wheel odometry's heading error is what the
+  /// rotation hypotheses below are for. It holds a turn on the spot to the odometry where the scan alone
+  /// under-turns (freiburg-079's drifting variants B and K: 3.9 m → 0.1 m ATE); over 51 drifting logs
+  /// with 40 m submaps, 44 → 48 below 0.5 m ATE, CSAIL --slam all 0.0297 → 0.0299 m, long 0.0460 →
+  /// 0.0456 m (docs/BENCHMARKS.md §9.11).
   double match_prior_translation_weight = 0.01;
-  double match_prior_rotation_weight = 0.0;
+  double match_prior_rotation_weight = 0.05;
   /// With this > 0 the rotation weight is for a scan that did not move, and falls as the odometry's heading
   /// error grows with the step: w_θ / (1 + |Δt|/this)², |Δt| the odometry's translation since the previous
   /// scan. 0: the same weight for every step.
-  double match_prior_rotation_falloff_m = 0.0;
+  double match_prior_rotation_falloff_m = 0.1;
   /// match_prior_rotation_weight after the falloff, for an odometry step of `odometry_step_m`.
   double MatchPriorRotationWeight(double odometry_step_m) const;
   /// With odometry, also match from the odometry prediction turned by ± each of these angles about the base

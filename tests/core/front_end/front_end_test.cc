@@ -49,6 +49,7 @@ double WorstErrorBound(FrontEndKind kind) { return kind == FrontEndKind::kWsdfLm
 TEST(FrontEndOptions, TheRotationPriorFallsWithTheOdometryStep) {
   FrontEndOptions options;
   options.match_prior_rotation_weight = 0.1;
+  options.match_prior_rotation_falloff_m = 0.0;
   EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(0.0), 0.1);  // no falloff: one weight for every step
   EXPECT_DOUBLE_EQ(options.MatchPriorRotationWeight(2.0), 0.1);
   options.match_prior_rotation_falloff_m = 0.1;
