@@ -41,7 +41,8 @@ class SlamOfflineRunner {
   /// `threads` ≥ 1 (1: everything on the calling thread).
   SlamOfflineRunner(const SlamSystemOptions& options, std::size_t max_scans, int threads = 1);
 
-  /// Loop closures by appearance (SlamBackEnd::SetLoopClosureProposer) in the next Run; none by default.
+  /// Loop closures by appearance (SlamBackEnd::SetLoopClosureProposer) in the next Run; none by default. A
+  /// proposer keeps the submaps of the run it served: give each Run a fresh one.
   void SetLoopClosureProposer(std::shared_ptr<LoopClosureProposer> proposer) {
     proposer_ = std::move(proposer);
   }
