@@ -38,11 +38,11 @@ std::optional<LoopClosureProposal> BowLoopClosureProposer::Propose(
     std::shared_ptr<const Submap> query, const Pose2D& T_grid_sensor,
     std::span<const Eigen::Vector2d> points_sensor) {
   ++queries_;
+  const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(query->grid());
   const auto [it, inserted] = described_.try_emplace(query->id());
-  if (inserted) it->second = relocaliser_.Describe(*query);
+  if (inserted) it->second = relocaliser_.Describe(grid);
   if (relocaliser_.num_submaps() == 0) return std::nullopt;
-  const RelocalisationResult result = relocaliser_.Relocalise(
-      it->second, ProbabilityGrid::FromOccupancyGrid(query->grid()), T_grid_sensor, points_sensor);
+  const RelocalisationResult result = relocaliser_.Relocalise(it->second, grid, T_grid_sensor, points_sensor);
   if (result.status == RelocalisationStatus::kAmbiguous) ++ambiguous_;
   if (result.status != RelocalisationStatus::kAccepted) return std::nullopt;
   ++accepted_;

@@ -100,8 +100,12 @@ Relocaliser::Relocaliser(std::shared_ptr<const Vocabulary> vocabulary, const Rel
 Relocaliser::~Relocaliser() = default;
 
 SubmapAppearance Relocaliser::Describe(const Submap& submap) const {
+  return Describe(ProbabilityGrid::FromOccupancyGrid(submap.grid()));
+}
+
+SubmapAppearance Relocaliser::Describe(const ProbabilityGrid& grid) const {
   SubmapAppearance appearance;
-  appearance.features = extractor_.Extract(ProbabilityGrid::FromOccupancyGrid(submap.grid()));
+  appearance.features = extractor_.Extract(grid);
   appearance.bow = vocabulary_->Transform(appearance.features.descriptors);
   return appearance;
 }

@@ -145,6 +145,8 @@ class Relocaliser {
                         SubmapAppearance appearance);
   /// The features of a submap's probability grid and their bag of words.
   SubmapAppearance Describe(const Submap& submap) const;
+  /// The same for a probability grid made already (ProbabilityGrid::FromOccupancyGrid of a submap's grid).
+  SubmapAppearance Describe(const ProbabilityGrid& grid) const;
 
   /// `query_map`: the local map for the features; `T_local_sensor`: the pose in it of the sensor whose global
   /// pose is wanted; `points_sensor`: points in that sensor's frame (typically the local map's points seen

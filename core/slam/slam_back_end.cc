@@ -67,10 +67,9 @@ std::size_t SlamBackEnd::ProcessQueue() {
   std::vector<SlamNode> queue;
   queue.swap(queue_);
   for (SlamNode& node : queue) {
-    const std::size_t finished_before = finished_.size();
+    const bool query = proposer_ != nullptr && search_enabled_ && node.finished != nullptr;
     AddToGraph(std::move(node));
     const std::size_t index = nodes_.size() - 1;
-    const bool query = proposer_ != nullptr && search_enabled_ && finished_.size() > finished_before;
     if (query) pending_appearance_.push_back({index, finished_.size() - 1});
     const bool due = index % static_cast<std::size_t>(options_.loop_closure_every_n_nodes) == 0;
     if (due && search_enabled_) {
@@ -226,26 +225,26 @@ void SlamBackEnd::RunAppearanceQueries() {
         T_global_grid(*candidate->submap).inverse() * proposal->T_global_sensor;
     const std::optional<Pose2D> T_submap_base =
         MatchLoopClosureFrom(query.node_index, *candidate, initial_T_grid_sensor, true);
-    ++stats_.loop_closures_tried;
-    ++stats_.tracked_searches;
-    if (!T_submap_base.has_value()) {
-      ++stats_.loop_closures_rejected;
-      continue;
-    }
-    ++stats_.loop_closures_accepted;
-    ++stats_.appearance_closures;
-    AddLoopClosure(query.node_index, candidate->submap->id(), *T_submap_base);
+    if (RecordSearch(query.node_index, candidate->submap->id(), true, T_submap_base))
+      ++stats_.appearance_closures;
   }
-  for (const AppearanceQuery& query : pending_appearance_)
-    if (std::find(pending_searches_.begin(), pending_searches_.end(), query.node_index) ==
-        pending_searches_.end())
-      ReleasePoints(query.node_index);
-  pending_appearance_.clear();
+}
+
+bool SlamBackEnd::RecordSearch(std::size_t node_index, int submap_id, bool tracked,
+                               const std::optional<Pose2D>& T_submap_base) {
+  ++stats_.loop_closures_tried;
+  if (tracked) ++stats_.tracked_searches;
+  if (!T_submap_base.has_value()) {
+    ++stats_.loop_closures_rejected;
+    return false;
+  }
+  ++stats_.loop_closures_accepted;
+  AddLoopClosure(node_index, submap_id, *T_submap_base);
+  return true;
 }
 
 void SlamBackEnd::RunPendingSearches() {
   RunAppearanceQueries();
-  if (pending_searches_.empty()) return;
   std::vector<LoopClosureSearch> searches;
   for (const std::size_t node_index : pending_searches_) FindLoopClosureCandidates(node_index, &searches);
   parallel_for_(searches.size(), [this, &searches](std::size_t i) {
@@ -254,17 +253,14 @@ void SlamBackEnd::RunPendingSearches() {
         MatchLoopClosure(search.node_index, finished_[search.finished_index], search.tracked);
   });
   for (const LoopClosureSearch& search : searches) {
-    ++stats_.loop_closures_tried;
-    if (search.tracked) ++stats_.tracked_searches;
-    if (!search.T_submap_base.has_value()) {
-      ++stats_.loop_closures_rejected;
-      continue;
-    }
-    ++stats_.loop_closures_accepted;
-    AddLoopClosure(search.node_index, finished_[search.finished_index].submap->id(), *search.T_submap_base);
+    RecordSearch(search.node_index, finished_[search.finished_index].submap->id(), search.tracked,
+                 search.T_submap_base);
   }
+  // Their points are not read again (ReleasePoints twice is harmless: a node can be in both lists).
   for (const std::size_t node_index : pending_searches_) ReleasePoints(node_index);
+  for (const AppearanceQuery& query : pending_appearance_) ReleasePoints(query.node_index);
   pending_searches_.clear();
+  pending_appearance_.clear();
 }
 
 std::optional<Pose2D> SlamBackEnd::MatchLoopClosure(std::size_t node_index, const FinishedSubmap& candidate,

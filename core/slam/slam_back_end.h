@@ -244,6 +244,9 @@ class SlamBackEnd {
                                              const Pose2D& initial_T_grid_sensor, bool tracked) const;
   /// The appearance queries of pending_appearance_, one after the other in node order.
   void RunAppearanceQueries();
+  /// Counts one search (tried, tracked, accepted or rejected) and adds its closure, if found; true if so.
+  bool RecordSearch(std::size_t node_index, int submap_id, bool tracked,
+                    const std::optional<Pose2D>& T_submap_base);
   /// A loop-closure constraint of node `node` (index into nodes_) to submap `submap_id`, with the closures'
   /// standard deviations.
   void AddLoopClosure(std::size_t node, int submap_id, const Pose2D& T_submap_base);

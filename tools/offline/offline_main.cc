@@ -242,18 +242,17 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::shared_ptr<const wsdf::Vocabulary> description_vocabulary;
-  if (!state_vocabulary.empty() &&
-      !(description_vocabulary = wsdf::LoadVocabularyFile(state_vocabulary, &error))) {
-    std::fprintf(stderr, "wsdf-offline: --state-vocabulary: %s\n", error.c_str());
+  // An option's vocabulary file, if given; false (said on stderr) if it cannot be read.
+  const auto load_vocabulary = [&error](const std::string& path, const char* option,
+                                        std::shared_ptr<const wsdf::Vocabulary>* vocabulary) {
+    if (path.empty() || (*vocabulary = wsdf::LoadVocabularyFile(path, &error))) return true;
+    std::fprintf(stderr, "wsdf-offline: %s: %s\n", option, error.c_str());
+    return false;
+  };
+  std::shared_ptr<const wsdf::Vocabulary> description_vocabulary, proposal_vocabulary;
+  if (!load_vocabulary(state_vocabulary, "--state-vocabulary", &description_vocabulary) ||
+      !load_vocabulary(loop_closure_vocabulary, "--loop-closure-vocabulary", &proposal_vocabulary))
     return 2;
-  }
-  std::shared_ptr<const wsdf::Vocabulary> proposal_vocabulary;
-  if (!loop_closure_vocabulary.empty() &&
-      !(proposal_vocabulary = wsdf::LoadVocabularyFile(loop_closure_vocabulary, &error))) {
-    std::fprintf(stderr, "wsdf-offline: --loop-closure-vocabulary: %s\n", error.c_str());
-    return 2;
-  }
   if (localise.enabled()) {
     return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,
                                     summary_json, &outputs);
