@@ -125,6 +125,8 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
               ElementsAre("slam.submap_max_path_length_m: must be >= submap_min_path_length_m"));
   EXPECT_THAT(read("{submap_min_path_length_m: 50, submap_max_path_length_m: 0}"), IsEmpty());
   EXPECT_THAT(read("min_scans_per_submap: 1"), ElementsAre("slam.min_scans_per_submap: must be >= 2"));
+  EXPECT_THAT(read("submap_max_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_max_path_length_m")));
+  EXPECT_THAT(read("min_scans_per_submap: many"), ElementsAre(HasSubstr("slam.min_scans_per_submap")));
   EXPECT_THAT(read("submap_min_path_length_m: far"), ElementsAre(HasSubstr("slam.submap_min_path_length_m")));
   EXPECT_THAT(read("loop_closure: {voxel_filter: {min_num_points: -3}}"),
               ElementsAre("slam.loop_closure.voxel_filter.min_num_points: must be >= 0"));
