@@ -87,6 +87,14 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.ReadDegrees("rotation_hypotheses_deg", &options->rotation_hypotheses_rad);
   fields.Read("rotation_hypotheses_min_motion_m", &options->rotation_hypotheses_min_motion_m);
   fields.ReadDegrees("rotation_hypotheses_min_motion_deg", &options->rotation_hypotheses_min_motion_rad);
+  YamlFields wide = fields.Child("wide_search");
+  wide.Read("min_motion_m", &options->wide_search.min_motion_m);
+  wide.Read("min_score", &options->wide_search.min_score);
+  wide.Read("window_base_m", &options->wide_search.window_base_m);
+  wide.Read("window_per_m", &options->wide_search.window_per_m);
+  wide.Read("max_window_m", &options->wide_search.max_window_m);
+  wide.ReadDegrees("window_deg", &options->wide_search.window_rad);
+  wide.Finish();
   fields.Read("max_correction_m", &options->max_correction_m);
   fields.ReadDegrees("max_correction_deg", &options->max_correction_rad);
   YamlFields sensor = fields.Child("sensor_pose");

@@ -50,6 +50,7 @@ std::string FrontEndOptions::Validate() const {
     if (!error.empty()) return error;
   }
   if (const std::string error = submaps.Validate(); !error.empty()) return error;
+  if (const std::string error = wide_search.Validate(); !error.empty()) return error;
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   if (!(match_prior_translation_weight >= 0.0) || !(match_prior_rotation_weight >= 0.0))
     return "match_prior_translation_weight and match_prior_rotation_weight must be >= 0";
@@ -150,6 +151,35 @@ bool FrontEnd::WantsRotationHypotheses(const Pose2D& step) const {
           std::abs(step.yaw()) >= options_.rotation_hypotheses_min_motion_rad);
 }
 
+void FrontEnd::RecoverLongStep(std::span<const Eigen::Vector2d> points_sensor, const Prediction& odometry,
+                               double step_m, FrontEndResult* result, bool* any_usable) {
+  const Submap* submap = active_submaps_.has_value() ? active_submaps_->matching_submap() : nullptr;
+  if (submap == nullptr) return;
+  const ProbabilityGrid grid = ProbabilityGrid::FromOccupancyGrid(submap->grid());
+  if (grid.empty()) return;
+  ++stats_.long_steps_checked;
+  const WideSearch search(grid, points_sensor, options_.wide_search);
+  const Pose2D own_T_map_sensor =
+      result->matched ? result->match.T_map_sensor : result->predicted_T_map_base * options_.T_base_sensor;
+  if (search.Fits(own_T_map_sensor)) return;
+  ++stats_.long_steps_lost;
+  const BranchAndBoundResult found = search.Search(odometry.T_map_base * options_.T_base_sensor, step_m);
+  if (!found.found) return;
+  // Refined without the odometry prior: the odometry has just been shown wrong.
+  const ScanToMapMatcher& map = *matcher();
+  const ScanMatchResult match = map.MatchLevels(points_sensor, found.T_map_sensor, map.levels() - 1, 0);
+  const bool accepted = AcceptMatch(match, found.T_map_sensor);
+  // A refinement that ran off keeps the front-end's own pose; one with too little of the front-end's map
+  // under the scan to refine (a step into a new area) leaves the search's pose as the prediction.
+  if (!accepted && match.usable()) return;
+  ++stats_.long_steps_recovered;
+  *any_usable = *any_usable || match.usable();
+  result->predicted_T_map_base = found.T_map_sensor * options_.T_base_sensor.inverse();
+  result->prediction = PredictionSource::kWideSearch;
+  result->matched = accepted;
+  if (accepted) result->match = match;
+}
+
 bool FrontEnd::AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const {
   if (!match.usable()) return false;
   const Pose2D correction = predicted_T_map_sensor.inverse() * match.T_map_sensor;
@@ -202,10 +232,12 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
     const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
+    const bool from_odometry = predictions.front().source == PredictionSource::kOdometry;
+    const double step_m =
+        from_odometry ? (last_T_odom_base_->inverse() * *T_odom_base).translation().norm() : 0.0;
     std::optional<MatchPrior> prior;
-    if (predictions.front().source == PredictionSource::kOdometry &&
+    if (from_odometry &&
         (options_.match_prior_translation_weight > 0.0 || options_.match_prior_rotation_weight > 0.0)) {
-      const double step_m = (last_T_odom_base_->inverse() * *T_odom_base).translation().norm();
       prior = MatchPrior{predictions.front().T_map_base * options_.T_base_sensor,
                          options_.match_prior_translation_weight, options_.MatchPriorRotationWeight(step_m)};
     }
@@ -226,7 +258,7 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
         best = i;
       }
     }
-    if (result.matched && predictions.front().source == PredictionSource::kOdometry) {
+    if (result.matched && from_odometry) {
       best = ChooseWithOdometryPrior(predictions.front().T_map_base * options_.T_base_sensor, matches, best);
       result.match = *matches[best];
     }
@@ -238,13 +270,15 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
       result.matched = AcceptMatch(refined, predicted_T_map_sensor);
       result.match = refined;
     }
+    if (result.matched && best > 0) ++stats_.alternative_predictions_won;
+    result.predicted_T_map_base = predictions[best].T_map_base;
+    result.prediction = predictions[best].source;
+    if (options_.wide_search.enabled() && from_odometry && step_m >= options_.wide_search.min_motion_m)
+      RecoverLongStep(filtered.points_sensor, predictions.front(), step_m, &result, &any_usable);
     if (!result.matched) ++stats_.matches_rejected;
     // A scan whose match converged somewhere implausible stays out of the map; one that had too little map
     // to match against (a new area) goes in at its predicted pose, or the map could never grow there.
     insertable = result.matched || !any_usable;
-    if (result.matched && best > 0) ++stats_.alternative_predictions_won;
-    result.predicted_T_map_base = predictions[best].T_map_base;
-    result.prediction = predictions[best].source;
     result.T_map_base = result.matched ? result.match.T_map_sensor * options_.T_base_sensor.inverse()
                                        : result.predicted_T_map_base;
   }

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "core/common/sensor_time.h"
 #include "core/front_end/motion_filter.h"
 #include "core/front_end/scan_filter.h"
+#include "core/front_end/wide_search.h"
 #include "core/matching/hector_gn_matcher.h"
 #include "core/matching/scan_match_result.h"
 #include "core/matching/scan_to_map_matcher.h"
@@ -79,6 +81,9 @@ struct FrontEndOptions {
   std::vector<double> rotation_hypotheses_rad = {0.17453292519943295, 0.3490658503988659};  // 10°, 20°
   double rotation_hypotheses_min_motion_m = 0.3;
   double rotation_hypotheses_min_motion_rad = 0.15;
+  /// After a long step, a branch-and-bound search around the odometry prediction when the match does not
+  /// fit the submap (WideSearchOptions; off by default, docs/BENCHMARKS.md §9.12).
+  WideSearchOptions wide_search;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;
   double max_correction_rad = 0.6;
@@ -92,7 +97,14 @@ struct FrontEndOptions {
 };
 
 /// Where the initial guess for a scan came from.
-enum class PredictionSource { kFirstScan, kOdometry, kRotatedOdometry, kConstantVelocity, kPreviousPose };
+enum class PredictionSource {
+  kFirstScan,
+  kOdometry,
+  kRotatedOdometry,
+  kWideSearch,
+  kConstantVelocity,
+  kPreviousPose
+};
 
 /// What the front-end did with one scan.
 struct FrontEndResult {
@@ -116,6 +128,9 @@ struct FrontEndStats {
   std::size_t inserted = 0;
   std::size_t matches_rejected = 0;             ///< Unusable matches or corrections beyond the limits.
   std::size_t alternative_predictions_won = 0;  ///< Scans where an alternative prediction matched best.
+  std::size_t long_steps_checked = 0;           ///< WideSearchOptions: long steps checked ...
+  std::size_t long_steps_lost = 0;              ///< ... whose pose did not fit the submap ...
+  std::size_t long_steps_recovered = 0;         ///< ... and got the wide search's pose instead.
   std::size_t out_of_order = 0;                 ///< Scans older than the previous one, dropped.
   ScanFilterStats filter;                       ///< Sums over all scans.
 };
@@ -152,6 +167,10 @@ class FrontEnd {
   std::optional<Pose2D> ConstantVelocityPrediction(SensorTime stamp) const;
   /// Whether the odometry increment `step` is large enough for FrontEndOptions::rotation_hypotheses_rad.
   bool WantsRotationHypotheses(const Pose2D& step) const;
+  /// WideSearchOptions, after the scan's own choice: replaces `result`'s pose by the wide search's when it
+  /// does not fit the matching submap. `odometry` is the odometry prediction, `step_m` its step.
+  void RecoverLongStep(std::span<const Eigen::Vector2d> points_sensor, const Prediction& odometry,
+                       double step_m, FrontEndResult* result, bool* any_usable);
   bool AcceptMatch(const ScanMatchResult& match, const Pose2D& predicted_T_map_sensor) const;
   /// The index of the match with the best cost-plus-odometry-prior score (`lowest_cost` when the prior is
   /// off).

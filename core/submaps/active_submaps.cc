@@ -27,6 +27,10 @@ const ScanToMapMatcher* ActiveSubmaps::matching_map() const {
   return submaps_.empty() ? nullptr : &submaps_.front()->matcher();
 }
 
+const Submap* ActiveSubmaps::matching_submap() const {
+  return submaps_.empty() ? nullptr : submaps_.front().get();
+}
+
 bool ActiveSubmaps::Holds(const Submap& submap, int divisor) const {
   const auto scans = [divisor](int n) { return static_cast<std::size_t>(n / divisor); };
   if (options_.max_path_length_m > 0.0 && submap.path_length_m() >= options_.max_path_length_m / divisor &&

@@ -60,6 +60,8 @@ class ActiveSubmaps {
 
   /// The map to match the next scan against; nullptr before the first insertion.
   const ScanToMapMatcher* matching_map() const;
+  /// The submap whose map that is (its occupancy grid too); nullptr before the first insertion.
+  const Submap* matching_submap() const;
 
   SubmapInsertion Insert(std::span<const Eigen::Vector2d> points_sensor, std::span<const double> ranges_m,
                          const Pose2D& T_local_sensor);

@@ -622,6 +622,8 @@ nlohmann::json Pipeline::Status() const {
   status["front_end"] = {{"scans", fe.scans},
                          {"inserted", fe.inserted},
                          {"matches_rejected", fe.matches_rejected},
+                         {"long_steps_lost", fe.long_steps_lost},
+                         {"long_steps_recovered", fe.long_steps_recovered},
                          {"pose_rate_hz", pose_rate_hz_.load()},
                          {"match_ms_p50", fe_time.p50_ms},
                          {"match_ms_p99", fe_time.p99_ms}};

@@ -43,6 +43,12 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
     EXPECT_NEAR(options.rotation_hypotheses_rad[i], defaults.rotation_hypotheses_rad[i], 1e-9);
   EXPECT_DOUBLE_EQ(options.rotation_hypotheses_min_motion_m, defaults.rotation_hypotheses_min_motion_m);
   EXPECT_NEAR(options.rotation_hypotheses_min_motion_rad, defaults.rotation_hypotheses_min_motion_rad, 1e-5);
+  EXPECT_DOUBLE_EQ(options.wide_search.min_motion_m, defaults.wide_search.min_motion_m);
+  EXPECT_DOUBLE_EQ(options.wide_search.min_score, defaults.wide_search.min_score);
+  EXPECT_DOUBLE_EQ(options.wide_search.window_base_m, defaults.wide_search.window_base_m);
+  EXPECT_DOUBLE_EQ(options.wide_search.window_per_m, defaults.wide_search.window_per_m);
+  EXPECT_DOUBLE_EQ(options.wide_search.max_window_m, defaults.wide_search.max_window_m);
+  EXPECT_NEAR(options.wide_search.window_rad, defaults.wide_search.window_rad, 1e-9);
 }
 
 TEST(FrontEndConfig, ReadsRotationHypothesesInDegreesAndAnEmptyListTurnsThemOff) {
@@ -97,6 +103,30 @@ TEST(FrontEndConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
   options = FrontEndOptions{};
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("match_prior_rotation_falloff_m: far"), &options),
               ElementsAre(::testing::HasSubstr("front_end.match_prior_rotation_falloff_m")));
+}
+
+TEST(FrontEndConfig, ReadsTheWideSearchAndRefusesBadValuesByName) {
+  FrontEndOptions options;
+  ASSERT_THAT(ReadFrontEndOptions(
+                  YAML::Load("wide_search: {min_motion_m: 2.5, window_deg: 30, min_score: 0.2}"), &options),
+              IsEmpty());
+  EXPECT_DOUBLE_EQ(options.wide_search.min_motion_m, 2.5);
+  EXPECT_NEAR(options.wide_search.window_rad, 30.0 * 3.14159265358979 / 180.0, 1e-9);
+  EXPECT_DOUBLE_EQ(options.wide_search.min_score, 0.2);
+  ASSERT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {min_motion_m: 0}"), &options), IsEmpty());
+  EXPECT_FALSE(options.wide_search.enabled());
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {min_motion_m: -1}"), &options),
+              ElementsAre("front_end: wide_search.min_motion_m must be >= 0"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {min_score: 0}"), &options),
+              ElementsAre("front_end: wide_search.min_score must be in (0, 1]"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {window_per_m: far}"), &options),
+              ElementsAre(::testing::HasSubstr("front_end.wide_search.window_per_m")));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {window_m: 2}"), &options),
+              ElementsAre("front_end.wide_search.window_m: unknown key"));
 }
 
 TEST(FrontEndConfig, FileErrorsNameTheFile) {

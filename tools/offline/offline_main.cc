@@ -48,6 +48,10 @@ nlohmann::json SummaryJson(const wsdf::OfflineRunReport& r, const std::string& f
       {"inserted", r.front_end.inserted},
       {"matches_rejected", r.front_end.matches_rejected},
       {"out_of_order", r.front_end.out_of_order},
+      {"long_steps",
+       {{"checked", r.front_end.long_steps_checked},
+        {"lost", r.front_end.long_steps_lost},
+        {"recovered", r.front_end.long_steps_recovered}}},
       {"data_duration_s", r.data_duration_s},
       {"front_end_wall_s", r.front_end_wall_s},
       {"real_time_factor", r.real_time_factor()},
@@ -71,6 +75,11 @@ void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, 
   std::printf("frontend          %s\n", frontend.c_str());
   std::printf("scans             %zu (inserted %zu, matches rejected %zu, out of order %zu)\n", r.scans,
               r.front_end.inserted, r.front_end.matches_rejected, r.front_end.out_of_order);
+  if (r.front_end.long_steps_checked > 0) {
+    std::printf(
+        "long steps        %zu checked, %zu did not fit the submap, %zu recovered by the wide search\n",
+        r.front_end.long_steps_checked, r.front_end.long_steps_lost, r.front_end.long_steps_recovered);
+  }
   std::printf(
       "beams             %zu kept of %zu (non-finite %zu, negative %zu, too short %zu, no return %zu, "
       "too long %zu)\n",

@@ -202,6 +202,75 @@ TEST(FrontEnd, RotationHypothesesWaitForEnoughMotion) {
   EXPECT_EQ(result.T_map_base.yaw(), without.T_map_base.yaw());
 }
 
+// One step of ~4 m (scans dropped) whose odometry ended `odometry_error` off (by default 1.2 m to the side
+// and turned by 35°), with submaps (the wide search needs a submap's occupancy grid). Returns the result for
+// the second scan.
+FrontEndResult LongStepWithOdometryError(
+    const FrontEndOptions& base, FrontEndStats* stats,
+    const Pose2D& odometry_error = Pose2D(0.3, 1.2, 35.0 * std::numbers::pi / 180.0)) {
+  const auto world = testing::SyntheticWorld::Room();
+  FrontEndOptions options = base;
+  options.submaps.scans_per_submap = 20;
+  FrontEnd front_end(options);
+  LaserScan scan;
+  for (int i = 0; i < 5; ++i) {  // a few scans, so that the submap's walls are certain
+    const Pose2D pose(0.3 * i, 0.0, 0.0);
+    scan = world.Scan(pose);
+    scan.stamp = SensorTimeFromSeconds(1.0 + i);
+    EXPECT_TRUE(front_end.AddScan(scan, pose)->inserted);
+  }
+  const Pose2D truth(4.5, 1.5, 0.5);
+  scan = world.Scan(truth);
+  scan.stamp = SensorTimeFromSeconds(20.0);
+  const FrontEndResult result = *front_end.AddScan(scan, truth * odometry_error);
+  *stats = front_end.stats();
+  return result;
+}
+
+TEST(FrontEnd, TheWideSearchRecoversALongStepWithALargeOdometryError) {
+  FrontEndOptions options;
+  options.wide_search.min_motion_m = 2.0;
+  // In this small room the match beside the truth still reaches the default 0.1 (walls are never far; the
+  // default was chosen on the drifting logs, docs/BENCHMARKS.md §9.12), the truth scores above 0.5.
+  options.wide_search.min_score = 0.3;
+  FrontEndStats stats;
+  const FrontEndResult with = LongStepWithOdometryError(options, &stats);
+  EXPECT_EQ(with.prediction, PredictionSource::kWideSearch);
+  EXPECT_TRUE(with.matched);
+  const Pose2D error = Pose2D(4.5, 1.5, 0.5).inverse() * with.T_map_base;
+  EXPECT_LT(error.translation().norm(), 0.05);
+  EXPECT_LT(std::abs(error.yaw()), 0.01);
+  EXPECT_EQ(stats.long_steps_checked, 1u);
+  EXPECT_EQ(stats.long_steps_lost, 1u);
+  EXPECT_EQ(stats.long_steps_recovered, 1u);
+  // The control: without it the same step ends far off; and a threshold above the step leaves it off.
+  for (const double min_motion_m : {0.0, 6.0}) {
+    options.wide_search.min_motion_m = min_motion_m;
+    const FrontEndResult without = LongStepWithOdometryError(options, &stats);
+    EXPECT_NE(without.prediction, PredictionSource::kWideSearch);
+    EXPECT_GT((Pose2D(4.5, 1.5, 0.5).inverse() * without.T_map_base).translation().norm(), 0.3);
+    EXPECT_EQ(stats.long_steps_checked, 0u);
+  }
+}
+
+// Where the front-end's own match fits the submap, the wide search leaves it alone (a corridor's other end
+// may fit as well, and over 51 drifting logs the search was wrong in 163 of 176 such disagreements).
+TEST(FrontEnd, TheWideSearchKeepsAMatchThatFits) {
+  const Pose2D small_error(0.1, -0.1, 5.0 * std::numbers::pi / 180.0);
+  FrontEndOptions on;
+  on.wide_search.min_motion_m = 2.0;
+  on.wide_search.min_score = 0.3;
+  FrontEndStats on_stats, off_stats;
+  const FrontEndResult with = LongStepWithOdometryError(on, &on_stats, small_error);
+  const FrontEndResult without = LongStepWithOdometryError(FrontEndOptions(), &off_stats, small_error);
+  EXPECT_EQ(on_stats.long_steps_checked, 1u);
+  EXPECT_EQ(on_stats.long_steps_lost, 0u);
+  EXPECT_EQ(with.prediction, without.prediction);
+  EXPECT_EQ(with.T_map_base.x(), without.T_map_base.x());
+  EXPECT_EQ(with.T_map_base.yaw(), without.T_map_base.yaw());
+  EXPECT_LT((Pose2D(4.5, 1.5, 0.5).inverse() * with.T_map_base).translation().norm(), 0.05);
+}
+
 TEST(FrontEndOptions, RejectsRotationHypothesesOutOfRange) {
   FrontEndOptions options;
   options.rotation_hypotheses_rad = {0.0};
