@@ -79,6 +79,7 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.Read("try_alternative_predictions", &options->try_alternative_predictions);
   fields.Read("alternative_min_difference_m", &options->alternative_min_difference_m);
   fields.ReadDegrees("alternative_min_difference_deg", &options->alternative_min_difference_rad);
+  fields.Read("no_motion_max_odometry_step_m", &options->no_motion_max_odometry_step_m);
   fields.Read("odometry_prior_sigma_m", &options->odometry_prior_sigma_m);
   fields.ReadDegrees("odometry_prior_sigma_deg", &options->odometry_prior_sigma_rad);
   fields.Read("match_prior_translation_weight", &options->match_prior_translation_weight);

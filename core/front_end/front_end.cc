@@ -52,6 +52,7 @@ std::string FrontEndOptions::Validate() const {
   if (const std::string error = submaps.Validate(); !error.empty()) return error;
   if (const std::string error = wide_search.Validate(); !error.empty()) return error;
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
+  if (!(no_motion_max_odometry_step_m >= 0.0)) return "no_motion_max_odometry_step_m must be >= 0";
   if (!(match_prior_translation_weight >= 0.0) || !(match_prior_rotation_weight >= 0.0))
     return "match_prior_translation_weight and match_prior_rotation_weight must be >= 0";
   if (!(match_prior_rotation_falloff_m >= 0.0)) return "match_prior_rotation_falloff_m must be >= 0";
@@ -112,8 +113,11 @@ std::optional<Pose2D> FrontEnd::ConstantVelocityPrediction(SensorTime stamp) con
 std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
                                                         const std::optional<Pose2D>& T_odom_base) const {
   std::vector<Prediction> predictions;
+  bool no_motion = true;
   if (options_.use_odometry && T_odom_base.has_value() && last_T_odom_base_.has_value()) {
     const Pose2D step = last_T_odom_base_->inverse() * *T_odom_base;
+    no_motion = !(options_.no_motion_max_odometry_step_m > 0.0) ||
+                step.translation().norm() < options_.no_motion_max_odometry_step_m;
     const Pose2D odometry = last_T_map_base_ * step;
     predictions.push_back({odometry, PredictionSource::kOdometry});
     if (options_.try_alternative_predictions && WantsRotationHypotheses(step)) {
@@ -130,7 +134,7 @@ std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
       predictions.push_back({*cv, PredictionSource::kConstantVelocity});
     }
   }
-  if (alternatives) predictions.push_back({last_T_map_base_, PredictionSource::kPreviousPose});
+  if (alternatives && no_motion) predictions.push_back({last_T_map_base_, PredictionSource::kPreviousPose});
   // Keep the first prediction and those that differ enough from every one kept before them.
   std::vector<Prediction> distinct;
   for (const Prediction& p : predictions) {

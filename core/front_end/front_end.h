@@ -44,6 +44,13 @@ struct FrontEndOptions {
   bool try_alternative_predictions = true;
   double alternative_min_difference_m = 0.05;
   double alternative_min_difference_rad = 0.035;
+  /// With odometry, the no-motion alternative is tried only when the odometry moved less than this since the
+  /// previous scan (0: always). Wheel odometry's distance is off by a few per cent, so "the robot did not
+  /// move" after a metre of odometry is a stale or jumping odometry that CSAIL's steps of ~0.1 m show, not
+  /// what a scan 1 m on needs; there, in a corridor, the previous pose fits as well as the next and won on
+  /// cost (the issue-7 weakness). docs/BENCHMARKS.md §9.13: over 51 drifting logs such stalls 57 → 9 and
+  /// ATE summed 11.25 → 8.48 m; CSAIL unchanged (no odometry step reaches 1 m; 0.5 m broke a jump there).
+  double no_motion_max_odometry_step_m = 1.0;
   /// With odometry, the choice between the predictions' matches also weighs how far each match lies from the
   /// odometry prediction: score = cost / σ² + ½·(|Δt|²/σ_t² + Δθ²/σ_θ²), σ² the best match's residual
   /// variance, σ_t/σ_θ these standard deviations of the odometry increment. Flat or repetitive corridors

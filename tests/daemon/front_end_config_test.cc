@@ -43,6 +43,7 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
     EXPECT_NEAR(options.rotation_hypotheses_rad[i], defaults.rotation_hypotheses_rad[i], 1e-9);
   EXPECT_DOUBLE_EQ(options.rotation_hypotheses_min_motion_m, defaults.rotation_hypotheses_min_motion_m);
   EXPECT_NEAR(options.rotation_hypotheses_min_motion_rad, defaults.rotation_hypotheses_min_motion_rad, 1e-5);
+  EXPECT_DOUBLE_EQ(options.no_motion_max_odometry_step_m, defaults.no_motion_max_odometry_step_m);
   EXPECT_DOUBLE_EQ(options.wide_search.min_motion_m, defaults.wide_search.min_motion_m);
   EXPECT_DOUBLE_EQ(options.wide_search.min_score, defaults.wide_search.min_score);
   EXPECT_DOUBLE_EQ(options.wide_search.window_base_m, defaults.wide_search.window_base_m);
@@ -124,6 +125,9 @@ TEST(FrontEndConfig, ReadsTheWideSearchAndRefusesBadValuesByName) {
   options = FrontEndOptions{};
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {window_per_m: far}"), &options),
               ElementsAre(::testing::HasSubstr("front_end.wide_search.window_per_m")));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("no_motion_max_odometry_step_m: -1"), &options),
+              ElementsAre("front_end: no_motion_max_odometry_step_m must be >= 0"));
   options = FrontEndOptions{};
   EXPECT_THAT(ReadFrontEndOptions(YAML::Load("wide_search: {window_m: 2}"), &options),
               ElementsAre("front_end.wide_search.window_m: unknown key"));

@@ -271,6 +271,37 @@ TEST(FrontEnd, TheWideSearchKeepsAMatchThatFits) {
   EXPECT_LT((Pose2D(4.5, 1.5, 0.5).inverse() * with.T_map_base).translation().norm(), 0.05);
 }
 
+// The robot stood still while its odometry jumped by `jump_m`: only the no-motion alternative finds the
+// truth. Returns the result for the second scan.
+FrontEndResult StandStillWithOdometryJump(const FrontEndOptions& options, double jump_m) {
+  const auto world = testing::SyntheticWorld::Room();
+  FrontEnd front_end(options);
+  LaserScan scan = world.Scan(Pose2D());
+  scan.stamp = SensorTimeFromSeconds(1.0);
+  EXPECT_TRUE(front_end.AddScan(scan, Pose2D())->inserted);
+  scan.stamp = SensorTimeFromSeconds(2.0);
+  return *front_end.AddScan(scan, Pose2D(jump_m, 0.0, 0.0));
+}
+
+TEST(FrontEnd, TheNoMotionAlternativeIsTriedOnlyBelowTheOdometryStepLimit) {
+  FrontEndOptions options;
+  ASSERT_DOUBLE_EQ(options.no_motion_max_odometry_step_m, 1.0);
+  // By default a 2 m jump is taken as motion: the no-motion guess is not tried, and the scan ends off.
+  const FrontEndResult by_default = StandStillWithOdometryJump(options, 2.0);
+  EXPECT_NE(by_default.prediction, PredictionSource::kPreviousPose);
+  EXPECT_GT(by_default.T_map_base.translation().norm(), 0.5);
+  // With the limit above the jump, or off, the no-motion guess is tried and finds the truth (to 4.4 cm
+  // measured: the in-match odometry prior pulls it toward the jumped odometry).
+  for (const double limit_m : {3.0, 0.0}) {
+    options.no_motion_max_odometry_step_m = limit_m;
+    const FrontEndResult tried = StandStillWithOdometryJump(options, 2.0);
+    EXPECT_EQ(tried.prediction, PredictionSource::kPreviousPose);
+    EXPECT_LT(tried.T_map_base.translation().norm(), 0.1);
+  }
+  options.no_motion_max_odometry_step_m = -1.0;
+  EXPECT_EQ(options.Validate(), "no_motion_max_odometry_step_m must be >= 0");
+}
+
 TEST(FrontEndOptions, RejectsRotationHypothesesOutOfRange) {
   FrontEndOptions options;
   options.rotation_hypotheses_rad = {0.0};
