@@ -1,6 +1,6 @@
 target_sources(wsdf_core PRIVATE
   front_end.cc
-  wide_search.cc
   motion_filter.cc
   scan_filter.cc
+  wide_search.cc
 )

@@ -89,7 +89,7 @@ struct FrontEndOptions {
   double rotation_hypotheses_min_motion_m = 0.3;
   double rotation_hypotheses_min_motion_rad = 0.15;
   /// After a long step, a branch-and-bound search around the odometry prediction when the match does not
-  /// fit the submap (WideSearchOptions; off by default, docs/BENCHMARKS.md §9.12).
+  /// fit the submap (WideSearchOptions; on from 1 m steps, docs/BENCHMARKS.md §9.12).
   WideSearchOptions wide_search;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;

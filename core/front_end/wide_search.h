@@ -14,17 +14,17 @@
 namespace wsdf {
 
 /// The front-end's recovery after a long step (scans dropped, a gap in the log): over a few metres wheel
-/// odometry's heading error can reach 30–80° and its position error a metre or more, beyond the reach of the
+/// odometry's heading error can reach 30–40° and its position error a metre or more, beyond the reach of the
 /// rotation hypotheses and of the matcher's basin, so the match lands beside the map. After such a step
 /// (odometry moved at least `min_motion_m`) the front-end checks its own pose against the occupancy grid of
 /// the submap it matched: if no pose within ±local_window_m/rad of it reaches `min_score` (mean
 /// probability of the scan's cells: the scan does not fit there at all), the scan is searched by branch and
 /// bound around the odometry prediction, ±min(max_window_m, window_base_m + window_per_m · step) and
 /// ±window_rad, and the best pose, if it reaches `min_score`, replaces the front-end's. Only then: over 51
-/// drifting logs the search disagreed with a front-end pose that fitted 176 times and was wrong in 163 of
-/// them (a corridor's other end fits as well), docs/BENCHMARKS.md §9.12. The window grows with the step
-/// because the odometry's error does, and stays short of the step itself so that the place the robot left
-/// (which a corridor makes look alike) is outside it. Needs submaps (the front-end-only map keeps no
+/// drifting logs the search's best pose disagreed with the front-end's 176 times and was the wrong one in
+/// 163 of them (a corridor's other end fits as well), docs/BENCHMARKS.md §9.12. The window grows with the
+/// step because the odometry's error does, and stays short of the step itself so that the place the robot
+/// left (which a corridor makes look alike) is outside it. Needs submaps (the front-end-only map keeps no
 /// occupancy grid).
 struct WideSearchOptions {
   /// Check a scan whose odometry moved at least this far since the previous scan; 0: off.
