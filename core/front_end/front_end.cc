@@ -110,12 +110,18 @@ std::optional<Pose2D> FrontEnd::ConstantVelocityPrediction(SensorTime stamp) con
   return last_T_map_base_ * Pose2D(ratio * delta.translation(), ratio * delta.yaw());
 }
 
+std::optional<Pose2D> FrontEnd::OdometryStep(const std::optional<Pose2D>& T_odom_base) const {
+  if (!options_.use_odometry || !T_odom_base.has_value() || !last_T_odom_base_.has_value())
+    return std::nullopt;
+  return last_T_odom_base_->inverse() * *T_odom_base;
+}
+
 std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
-                                                        const std::optional<Pose2D>& T_odom_base) const {
+                                                        const std::optional<Pose2D>& odometry_step) const {
   std::vector<Prediction> predictions;
   bool no_motion = true;
-  if (options_.use_odometry && T_odom_base.has_value() && last_T_odom_base_.has_value()) {
-    const Pose2D step = last_T_odom_base_->inverse() * *T_odom_base;
+  if (odometry_step.has_value()) {
+    const Pose2D& step = *odometry_step;
     no_motion = !(options_.no_motion_max_odometry_step_m > 0.0) ||
                 step.translation().norm() < options_.no_motion_max_odometry_step_m;
     const Pose2D odometry = last_T_map_base_ * step;
@@ -233,12 +239,12 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
   bool insertable = true;
   if (last_stamp_.has_value() && matcher() != nullptr) {
     const ScanToMapMatcher& map = *matcher();
-    const std::vector<Prediction> predictions = Predictions(scan.stamp, T_odom_base);
+    const std::optional<Pose2D> odometry_step = OdometryStep(T_odom_base);
+    const std::vector<Prediction> predictions = Predictions(scan.stamp, odometry_step);
     // Screen the predictions on the coarse levels, then refine the best one on the finest.
     const int screen_level = predictions.size() > 1 && map.levels() > 1 ? 1 : 0;
-    const bool from_odometry = predictions.front().source == PredictionSource::kOdometry;
-    const double step_m =
-        from_odometry ? (last_T_odom_base_->inverse() * *T_odom_base).translation().norm() : 0.0;
+    const bool from_odometry = odometry_step.has_value();  // predictions.front() is the odometry's
+    const double step_m = from_odometry ? odometry_step->translation().norm() : 0.0;
     std::optional<MatchPrior> prior;
     if (from_odometry &&
         (options_.match_prior_translation_weight > 0.0 || options_.match_prior_rotation_weight > 0.0)) {

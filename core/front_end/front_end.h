@@ -169,8 +169,11 @@ class FrontEnd {
     Pose2D T_map_base;
     PredictionSource source;
   };
-  /// The primary prediction first, then the alternatives worth trying.
-  std::vector<Prediction> Predictions(SensorTime stamp, const std::optional<Pose2D>& T_odom_base) const;
+  /// The odometry increment since the previous scan, when odometry is used and both poses are known.
+  std::optional<Pose2D> OdometryStep(const std::optional<Pose2D>& T_odom_base) const;
+  /// The primary prediction first (the odometry's when `odometry_step`, the scan's OdometryStep, is set),
+  /// then the alternatives worth trying.
+  std::vector<Prediction> Predictions(SensorTime stamp, const std::optional<Pose2D>& odometry_step) const;
   std::optional<Pose2D> ConstantVelocityPrediction(SensorTime stamp) const;
   /// Whether the odometry increment `step` is large enough for FrontEndOptions::rotation_hypotheses_rad.
   bool WantsRotationHypotheses(const Pose2D& step) const;

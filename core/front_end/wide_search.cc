@@ -32,9 +32,9 @@ std::string WideSearchOptions::Validate() const {
     return "wide_search.window_base_m, window_per_m and max_window_m must be >= 0";
   if (!(window_rad >= 0.0 && window_rad <= 3.141592653589793))
     return "wide_search.window_rad must be in [0, 180] degrees";
-  if (branch_and_bound_depth < 0 || branch_and_bound_depth > 15)
-    return "wide_search.branch_and_bound_depth must be in [0, 15]";
-  if (!(max_range_m > 0.0)) return "wide_search.max_range_m must be > 0";
+  // The depth and the range are the branch and bound's own options.
+  if (const std::string error = MatcherOptions(*this, branch_and_bound_depth).Validate(); !error.empty())
+    return "wide_search: " + error;
   if (const std::string error = voxel_filter.Validate(); !error.empty()) return "wide_search: " + error;
   return {};
 }
