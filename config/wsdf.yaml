@@ -135,5 +135,8 @@ localisation:                  # localisation-only mode against a saved map (wsd
     max_verified: 8            # ... of which the best by inliers are searched by branch and bound
     accept_score: 0.52         # branch-and-bound score to accept a pose
     ambiguity_margin: 0.03     # two distinct poses scoring within this: "ambiguous, move the robot"
+    min_query_features: 50     # a query map with fewer features has too little structure: not looked up
+    corroboration_min_score: 0.48  # below accept_score, a pose that two submaps agree on is accepted
+                               # when the better of them scores this (0: off; BENCHMARKS §13.5)
     whole_submap_candidates: 0 # when nothing is found: this many submaps searched whole at the walls'
                                # rotations (0.1-0.8 s per query on the localiser's thread; BENCHMARKS §13.2)

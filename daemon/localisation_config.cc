@@ -29,6 +29,8 @@ std::vector<std::string> ReadLocalisationOptions(const YAML::Node& localisation,
   appearance.Read("max_verified", &a.relocaliser.max_verified);
   appearance.Read("accept_score", &a.relocaliser.accept_score);
   appearance.Read("ambiguity_margin", &a.relocaliser.ambiguity_margin);
+  appearance.Read("corroboration_min_score", &a.relocaliser.corroboration_min_score);
+  appearance.Read("min_query_features", &a.relocaliser.min_query_features);
   appearance.Read("whole_submap_candidates", &a.relocaliser.whole_submap_candidates);
   appearance.Finish();
   fields.Finish();

@@ -11,6 +11,9 @@ RelocaliserOptions BowLoopClosureProposer::DefaultOptions() {
   RelocaliserOptions options;
   options.top_k = 16;
   options.whole_submap_candidates = 0;
+  // A wrong loop closure bends the map: a proposal needs one match at the accept score. Corroboration by a
+  // second submap was measured for relocalisation queries only (BENCHMARKS §13.5).
+  options.corroboration_min_score = 0.0;
   return options;
 }
 

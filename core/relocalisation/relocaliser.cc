@@ -57,6 +57,7 @@ std::string RelocaliserOptions::Validate() const {
   if (std::string e = features.Validate(); !e.empty()) return std::string("features: ") + e;
   if (std::string e = verification.Validate(); !e.empty()) return std::string("verification: ") + e;
   if (std::string e = geometry.Validate(); !e.empty()) return std::string("geometry: ") + e;
+  if (min_query_features < 0) return "min_query_features must be >= 0";
   if (top_k < 1) return "top_k must be >= 1";
   if (max_verified < 1) return "max_verified must be >= 1";
   if (lookalike_min_inliers < 2) return "lookalike_min_inliers must be >= 2";
@@ -71,6 +72,10 @@ std::string RelocaliserOptions::Validate() const {
     return "whole_submap_candidates must be >= 0, whole_submap_rotations >= 1, whole_submap_window_rad > 0";
   if (!(whole_submap_accept_score > 0.0 && whole_submap_accept_score <= 1.0))
     return "whole_submap_accept_score must be in (0, 1]";
+  if (!(corroboration_min_score >= 0.0 && corroboration_min_score <= 1.0))
+    return "corroboration_min_score must be in [0, 1]";
+  if (!(corroboration_translation_m > 0.0) || !(corroboration_rotation_rad > 0.0))
+    return "corroboration_translation_m and corroboration_rotation_rad must be > 0";
   return {};
 }
 
@@ -205,6 +210,7 @@ void Relocaliser::SearchWholeSubmaps(const ProbabilityGrid& query_map, const Pos
     ++diagnostics.whole_submap_searches;
     if (found.found && (!candidate.found || found.match_score > candidate.match_score)) {
       candidate.found = true;
+      candidate.whole_submap_pose = true;
       candidate.match_score = found.match_score;
       candidate.T_global_sensor = found.T_global_sensor;
     }
@@ -212,33 +218,46 @@ void Relocaliser::SearchWholeSubmaps(const ProbabilityGrid& query_map, const Pos
   diagnostics.whole_submap_ms = MsSince(start);
 }
 
-void Relocaliser::Decide(RelocalisationResult* result) const {
+double Relocaliser::BestDistinctScore(const std::vector<VerifiedCandidate>& candidates,
+                                      const VerifiedCandidate& of) const {
+  double best = 0.0;
+  for (const VerifiedCandidate& c : candidates) {
+    if (!c.found || &c == &of) continue;
+    const Pose2D delta = of.T_global_sensor.inverse() * c.T_global_sensor;
+    const bool distinct = delta.translation().norm() > options_.distinct_translation_m ||
+                          std::abs(NormalizeAngle(delta.yaw())) > options_.distinct_rotation_rad;
+    if (distinct) best = std::max(best, c.match_score);
+  }
+  return best;
+}
+
+void Relocaliser::SetBest(const VerifiedCandidate& best, double second, RelocalisationResult* result) const {
+  result->score = best.match_score;
+  result->submap_id = best.submap_id;
+  const double separation =
+      options_.ambiguity_margin > 0.0
+          ? std::min(1.0, (best.match_score - second) / (4.0 * options_.ambiguity_margin))
+          : 1.0;
+  result->confidence = std::clamp(best.match_score * separation, 0.0, 1.0);
+}
+
+void Relocaliser::Decide(RelocalisationResult* result, bool corroborate) const {
   const std::vector<VerifiedCandidate>& candidates = result->diagnostics.candidates;
   const VerifiedCandidate* best = nullptr;
   for (const VerifiedCandidate& c : candidates)
     if (c.found && (best == nullptr || c.match_score > best->match_score)) best = &c;
   if (best == nullptr) return;
-  double second = 0.0;  // best score at a pose distinct from the best one
-  for (const VerifiedCandidate& c : candidates) {
-    if (!c.found || &c == best) continue;
-    const Pose2D delta = best->T_global_sensor.inverse() * c.T_global_sensor;
-    const bool distinct = delta.translation().norm() > options_.distinct_translation_m ||
-                          std::abs(NormalizeAngle(delta.yaw())) > options_.distinct_rotation_rad;
-    if (distinct) second = std::max(second, c.match_score);
-  }
-  result->score = best->match_score;
-  result->submap_id = best->submap_id;
-  const double separation =
-      options_.ambiguity_margin > 0.0
-          ? std::min(1.0, (best->match_score - second) / (4.0 * options_.ambiguity_margin))
-          : 1.0;
-  result->confidence = std::clamp(best->match_score * separation, 0.0, 1.0);
+  const double second = BestDistinctScore(candidates, *best);
+  SetBest(*best, second, result);
   // A whole-submap search tries far more poses than a hypothesis window, so its best wrong pose scores
   // higher: it needs more to be accepted.
   const double needed = best->whole_submap
                             ? std::max(options_.accept_score, options_.whole_submap_accept_score)
                             : options_.accept_score;
-  if (best->match_score < needed) return;  // not found
+  if (best->match_score < needed) {
+    if (corroborate) DecideCorroborated(result);
+    return;
+  }
   if (second >= options_.accept_score - options_.ambiguity_margin &&
       best->match_score - second < options_.ambiguity_margin) {
     result->status = RelocalisationStatus::kAmbiguous;
@@ -246,6 +265,39 @@ void Relocaliser::Decide(RelocalisationResult* result) const {
   }
   result->status = RelocalisationStatus::kAccepted;
   result->T_global_sensor = best->T_global_sensor;
+}
+
+void Relocaliser::DecideCorroborated(RelocalisationResult* result) const {
+  if (!(options_.corroboration_min_score > 0.0)) return;
+  const std::vector<VerifiedCandidate>& candidates = result->diagnostics.candidates;
+  const VerifiedCandidate* best = nullptr;
+  const VerifiedCandidate* partner = nullptr;
+  for (const VerifiedCandidate& c : candidates) {
+    if (!c.found || c.match_score < options_.corroboration_min_score ||
+        (best != nullptr && c.match_score <= best->match_score))
+      continue;
+    for (const VerifiedCandidate& other : candidates) {  // one candidate per submap: another submap
+      if (&other == &c || !other.found) continue;
+      const Pose2D delta = c.T_global_sensor.inverse() * other.T_global_sensor;
+      if (delta.translation().norm() <= options_.corroboration_translation_m &&
+          std::abs(NormalizeAngle(delta.yaw())) <= options_.corroboration_rotation_rad) {
+        best = &c;
+        partner = &other;
+        break;
+      }
+    }
+  }
+  if (best == nullptr) return;  // not found
+  // No distinct pose may score near (or above) the corroborated one.
+  const double second = BestDistinctScore(candidates, *best);
+  SetBest(*best, second, result);
+  if (best->match_score - second < options_.ambiguity_margin) {
+    result->status = RelocalisationStatus::kAmbiguous;
+    return;
+  }
+  result->status = RelocalisationStatus::kAccepted;
+  result->T_global_sensor = best->T_global_sensor;
+  result->corroborating_submap_id = partner->submap_id;
 }
 
 RelocalisationResult Relocaliser::Relocalise(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
@@ -272,6 +324,11 @@ RelocalisationResult Relocaliser::Relocalise(const SubmapAppearance& query_appea
   RelocalisationDiagnostics& diagnostics = result.diagnostics;
   const SubmapFeatures& features = query_appearance.features;
   diagnostics.query_features = features.descriptors.size();
+  if (diagnostics.query_features < static_cast<std::size_t>(options_.min_query_features)) {
+    diagnostics.too_few_features = true;
+    diagnostics.total_ms = MsSince(start);
+    return result;
+  }
   const auto bow_start = std::chrono::steady_clock::now();
   const std::vector<BowCandidate> ranked =
       database_.Query(query_appearance.bow, static_cast<std::size_t>(options_.top_k));
@@ -290,7 +347,7 @@ RelocalisationResult Relocaliser::Relocalise(const SubmapAppearance& query_appea
     for (std::size_t i = 0; i < entries.size(); ++i)
       Verify(*entries[i], points_sensor, true, Pose2D(), &diagnostics.candidates[i]);
     diagnostics.verify_ms = MsSince(verify_start);
-    Decide(&result);
+    Decide(&result, true);
     diagnostics.total_ms = MsSince(start);
     return result;
   }
@@ -336,12 +393,14 @@ RelocalisationResult Relocaliser::Relocalise(const SubmapAppearance& query_appea
     const std::size_t i = with_hypothesis[k];
     Verify(*entries[i], points_sensor, false, T_grid_sensor_guess[i], &diagnostics.candidates[i]);
   }
-  Decide(&result);
-  if (result.status == RelocalisationStatus::kNotFound && options_.whole_submap_candidates > 0) {
+  // Corroboration only once every search has run: the fallback may find a pose that scores higher.
+  const bool fallback = options_.whole_submap_candidates > 0;
+  Decide(&result, !fallback);
+  if (result.status == RelocalisationStatus::kNotFound && fallback) {
     SearchWholeSubmaps(query_map, T_local_sensor, points_sensor, entries, &result);
     result.submap_id = -1;  // decided afresh over every candidate
     result.score = result.confidence = 0.0;
-    Decide(&result);
+    Decide(&result, true);
   }
   diagnostics.verify_ms = MsSince(verify_start);
   diagnostics.total_ms = MsSince(start);
@@ -357,7 +416,7 @@ RelocalisationResult Relocaliser::RelocaliseBruteForce(std::span<const Eigen::Ve
     Verify(*entry, points_sensor, true, Pose2D(), &result.diagnostics.candidates.back());
   }
   result.diagnostics.verify_ms = MsSince(start);
-  Decide(&result);
+  Decide(&result, true);
   result.diagnostics.total_ms = MsSince(start);
   return result;
 }

@@ -22,6 +22,11 @@ namespace wsdf {
 
 struct RelocaliserOptions {
   SubmapFeatureOptions features;
+  /// A query map with fewer features than this is not looked up (not found): it has too little structure
+  /// (a corridor, an open space) to tell places apart. Measured (BENCHMARKS §13.5): the wrong poses that
+  /// were accepted for other buildings' queries had 16-33 features; every query of a log's own places 68 or
+  /// more.
+  int min_query_features = 50;
   /// Database candidates looked at per query (the highest bag-of-words scores).
   int top_k = 10;
   /// Geometric verification (on by default): each of the top-k candidates gets a RANSAC rigid transform
@@ -65,6 +70,16 @@ struct RelocaliserOptions {
   double ambiguity_margin = 0.03;
   double distinct_translation_m = 1.0;
   double distinct_rotation_rad = 0.17453292519943295;  // 10°
+  /// Corroboration: when no match reaches its accept score, a pose is still accepted where two candidates
+  /// (two submaps) put the sensor — within corroboration_translation_m and corroboration_rotation_rad of
+  /// each other — the better of them scoring at least corroboration_min_score (the other one found, i.e.
+  /// at verification.min_score), unless a distinct pose scores within the ambiguity margin of it (then:
+  /// ambiguous). Measured (BENCHMARKS §13.5): every CSAIL query below 0.52 had a right candidate, and in 9
+  /// of 13 two submaps agreed on it with the better at 0.48 or more; wrong agreeing pairs scored up to 0.511
+  /// with queries below min_query_features and up to 0.466 above it. 0: off.
+  double corroboration_min_score = 0.48;
+  double corroboration_translation_m = 0.3;
+  double corroboration_rotation_rad = 0.05235987755982988;  // 3°
 
   /// Points up to 15 m (fewer rotations for a full-window search), min score 0.4 (below accept_score, so
   /// that a look-alike's score is seen by the ambiguity rule).
@@ -91,6 +106,7 @@ struct VerifiedCandidate {
   Pose2D T_global_sensor_hypothesis;   ///< RANSAC's pose (meaningful when has_hypothesis).
   bool searched = false;               ///< Branch and bound ran on this candidate.
   bool whole_submap = false;           ///< ... over the whole submap at the walls' rotations (the fallback).
+  bool whole_submap_pose = false;      ///< The pose is the fallback's (it scored higher than the window's).
   bool found = false;                  ///< Branch and bound reached its min_score.
   double match_score = 0.0;            ///< Branch-and-bound score at the pose.
   Pose2D T_global_sensor;              ///< Refined pose (meaningful when found).
@@ -99,6 +115,7 @@ struct VerifiedCandidate {
 
 struct RelocalisationDiagnostics {
   std::size_t query_features = 0;
+  bool too_few_features = false;              ///< Below min_query_features: not looked up.
   std::vector<VerifiedCandidate> candidates;  ///< In database order (best bag-of-words score first).
   std::size_t skipped_no_hypothesis = 0;      ///< Candidates below min_inliers (look-alikes incl.).
   double extract_ms = 0.0;                    ///< Features of the query map.
@@ -114,6 +131,8 @@ struct RelocalisationResult {
   RelocalisationStatus status = RelocalisationStatus::kNotFound;
   Pose2D T_global_sensor;  ///< Meaningful only when accepted.
   int submap_id = -1;
+  /// Accepted below the accept score because this other submap found the same pose (−1: not so).
+  int corroborating_submap_id = -1;
   double score = 0.0;  ///< Best match score.
   /// In [0, 1]: best score × min(1, (best − best distinct other) / (4 · ambiguity_margin)); 0 if not found.
   double confidence = 0.0;
@@ -126,7 +145,8 @@ struct RelocalisationResult {
 /// looked up; the top-k submaps get a RANSAC hypothesis from the query's features, the best by inliers are
 /// searched by branch and bound in a small window around it and refined; when none is accepted, the best
 /// bag-of-words candidates are searched whole at the rotations of the walls' direction histograms. The best
-/// accepted match wins unless another distinct pose scores within the margin (ambiguous).
+/// accepted match wins unless another distinct pose scores within the margin (ambiguous); below the accept
+/// score, a pose that two submaps agree on is accepted (corroboration).
 /// Pure computation. AddSubmap is not thread-safe; Relocalise is const and thread-safe.
 class Relocaliser {
  public:
@@ -176,7 +196,16 @@ class Relocaliser {
   /// Branch and bound (full window, or around `T_grid_sensor_guess`) and refinement into `candidate`.
   void Verify(const Entry& entry, std::span<const Eigen::Vector2d> points_sensor, bool full_window,
               const Pose2D& T_grid_sensor_guess, VerifiedCandidate* candidate) const;
-  void Decide(RelocalisationResult* result) const;
+  /// The best found candidate is accepted, ambiguous or not found; `corroborate`: if not found, try
+  /// DecideCorroborated.
+  void Decide(RelocalisationResult* result, bool corroborate) const;
+  /// Decide's second chance: the best-scoring pose that another candidate corroborates.
+  void DecideCorroborated(RelocalisationResult* result) const;
+  /// The result's score, submap and confidence from the best candidate and the best distinct score.
+  void SetBest(const VerifiedCandidate& best, double second, RelocalisationResult* result) const;
+  /// The best score among found candidates at a pose distinct from `of`'s (0 if none).
+  double BestDistinctScore(const std::vector<VerifiedCandidate>& candidates,
+                           const VerifiedCandidate& of) const;
   /// The fallback when nothing was accepted: whole-submap searches at the walls' rotations.
   void SearchWholeSubmaps(const ProbabilityGrid& query_map, const Pose2D& T_local_sensor,
                           std::span<const Eigen::Vector2d> points_sensor,

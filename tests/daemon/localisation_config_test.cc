@@ -21,6 +21,8 @@ TEST(LocalisationConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   config.appearance.window_scans = 20;
   config.appearance.relocaliser.accept_score = 0.7;
   config.appearance.relocaliser.whole_submap_candidates = 5;
+  config.appearance.relocaliser.corroboration_min_score = 0.9;
+  config.appearance.relocaliser.min_query_features = 7;
   SlamSystemOptions slam;
   ASSERT_THAT(LoadSlamOptionsFile(WSDF_SOURCE_DIR "/config/wsdf.yaml", {}, &slam, &config), IsEmpty());
   const LocalisationConfig d;
@@ -48,6 +50,8 @@ TEST(LocalisationConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(a.relocaliser.max_verified, d.appearance.relocaliser.max_verified);
   EXPECT_DOUBLE_EQ(a.relocaliser.accept_score, d.appearance.relocaliser.accept_score);
   EXPECT_DOUBLE_EQ(a.relocaliser.ambiguity_margin, d.appearance.relocaliser.ambiguity_margin);
+  EXPECT_DOUBLE_EQ(a.relocaliser.corroboration_min_score, d.appearance.relocaliser.corroboration_min_score);
+  EXPECT_EQ(a.relocaliser.min_query_features, d.appearance.relocaliser.min_query_features);
   EXPECT_EQ(a.relocaliser.whole_submap_candidates, d.appearance.relocaliser.whole_submap_candidates);
 }
 
@@ -57,7 +61,7 @@ TEST(LocalisationConfig, ReadsOverridesAndAngleUnits) {
       YAML::Load(
           "lost_after_scans: 5\nmax_correction_deg: 45\n"
           "relocalisation: {candidates_per_scan: 6, branch_and_bound: {window_yaw_deg: 90, min_score: 0.6}}\n"
-          "appearance: {window_scans: 12, accept_score: 0.55, top_k: 8}"),
+          "appearance: {window_scans: 12, accept_score: 0.55, top_k: 8, corroboration_min_score: 0}"),
       &config);
   ASSERT_THAT(errors, IsEmpty());
   EXPECT_EQ(config.localiser.lost_after_scans, 5);
@@ -68,6 +72,7 @@ TEST(LocalisationConfig, ReadsOverridesAndAngleUnits) {
   EXPECT_EQ(config.appearance.window_scans, 12u);
   EXPECT_DOUBLE_EQ(config.appearance.relocaliser.accept_score, 0.55);
   EXPECT_EQ(config.appearance.relocaliser.top_k, 8);
+  EXPECT_DOUBLE_EQ(config.appearance.relocaliser.corroboration_min_score, 0.0);
   // Untouched keys keep their defaults.
   EXPECT_EQ(config.localiser.confirm_scans, LocaliserOptions().confirm_scans);
   EXPECT_EQ(config.appearance.min_window_scans, BowRelocalisationOptions().min_window_scans);

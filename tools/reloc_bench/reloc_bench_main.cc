@@ -10,6 +10,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ double Percentile(std::vector<double> values, double fraction) {
 }
 
 nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool brute) {
-  std::size_t n = 0, accepted = 0, ambiguous = 0, ok_tight = 0, ok_loose = 0;
+  std::size_t n = 0, accepted = 0, ambiguous = 0, ok_tight = 0, ok_loose = 0, corroborated = 0,
+              too_few_features = 0;
   std::vector<double> times_ms, build_ms, cpu_ms;
   for (const wsdf::QueryOutcome& o : outcomes) {
     if (brute && !o.brute_force.has_value()) continue;
@@ -45,6 +47,8 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
     ++n;
     accepted += r.status == wsdf::RelocalisationStatus::kAccepted;
     ambiguous += r.status == wsdf::RelocalisationStatus::kAmbiguous;
+    corroborated += r.status == wsdf::RelocalisationStatus::kAccepted && r.corroborating_submap_id >= 0;
+    too_few_features += r.diagnostics.too_few_features;
     ok_tight += e_m >= 0.0 && e_m <= 0.1 && e_deg <= 2.0;
     ok_loose += e_m >= 0.0 && e_m <= 0.3 && e_deg <= 3.0;
     times_ms.push_back(r.diagnostics.total_ms);
@@ -56,12 +60,70 @@ nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool b
           {"accepted", accepted},
           {"ambiguous", ambiguous},
           {"not_found", n - accepted - ambiguous},
+          {"accepted_corroborated", corroborated},
+          {"too_few_features", too_few_features},
           {"success_0.1m_2deg", static_cast<double>(ok_tight) / dn},
           {"success_0.3m_3deg", static_cast<double>(ok_loose) / dn},
           {"wrong_accepted", accepted - ok_loose},
           {"time_ms", {{"median", Percentile(times_ms, 0.5)}, {"p95", Percentile(times_ms, 0.95)}}},
           {"cpu_ms", {{"median", Percentile(cpu_ms, 0.5)}, {"p95", Percentile(cpu_ms, 0.95)}}},
           {"query_map_build_ms", {{"median", Percentile(build_ms, 0.5)}}}};
+}
+
+/// One JSON line of --per-query: the answer, its timings and every candidate (with, where the query has a
+/// reference pose, the errors of its RANSAC hypothesis and of its branch-and-bound pose).
+nlohmann::json PerQueryLine(const wsdf::QueryOutcome& o, const wsdf::RelocBenchOptions& bench) {
+  nlohmann::json line = {{"scan", o.scan},
+                         {"status", wsdf::ToString(o.result.status)},
+                         {"score", o.result.score},
+                         {"confidence", o.result.confidence},
+                         {"error_m", o.error_m},
+                         {"error_deg", o.error_deg},
+                         {"total_ms", o.result.diagnostics.total_ms},
+                         {"extract_ms", o.result.diagnostics.extract_ms},
+                         {"verify_ms", o.result.diagnostics.verify_ms},
+                         {"ransac_ms", o.result.diagnostics.ransac_ms},
+                         {"whole_submap_searches", o.result.diagnostics.whole_submap_searches},
+                         {"whole_submap_ms", o.result.diagnostics.whole_submap_ms},
+                         {"cpu_ms", o.cpu_ms},
+                         {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
+                         {"query_features", o.result.diagnostics.query_features},
+                         {"too_few_features", o.result.diagnostics.too_few_features},
+                         {"corroborating_submap", o.result.corroborating_submap_id}};
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const auto& c : o.result.diagnostics.candidates) {
+    nlohmann::json cj = {{"submap", c.submap_id},
+                         {"bow", c.bow_score},
+                         {"matches", c.descriptor_matches},
+                         {"inliers", c.inliers},
+                         {"hypothesis", c.has_hypothesis},
+                         {"searched", c.searched},
+                         {"whole_submap", c.whole_submap},
+                         {"whole_submap_pose", c.whole_submap_pose},
+                         {"score", c.match_score},
+                         {"found", c.found},
+                         {"ms", c.verify_ms}};
+    if (c.found) cj["found_pose"] = {c.T_global_sensor.x(), c.T_global_sensor.y(), c.T_global_sensor.yaw()};
+    if (o.has_reference) {
+      // Errors of the RANSAC hypothesis and of the pose that branch and bound found (in base frame).
+      const auto error = [&](const wsdf::Pose2D& T_global_sensor, const char* prefix) {
+        const wsdf::Pose2D delta = o.reference.inverse() * (T_global_sensor * bench.T_base_sensor.inverse());
+        cj[std::string(prefix) + "_error_m"] = delta.translation().norm();
+        cj[std::string(prefix) + "_error_deg"] =
+            std::abs(wsdf::NormalizeAngle(delta.yaw())) * 180.0 / std::numbers::pi;
+      };
+      if (c.has_hypothesis) error(c.T_global_sensor_hypothesis, "hypothesis");
+      if (c.found) error(c.T_global_sensor, "found");
+    }
+    candidates.push_back(cj);
+  }
+  line["candidates"] = candidates;
+  if (o.brute_force.has_value())
+    line["brute_force"] = {{"status", wsdf::ToString(o.brute_force->status)},
+                           {"error_m", o.brute_error_m},
+                           {"submap", o.brute_force->submap_id},
+                           {"total_ms", o.brute_force->diagnostics.total_ms}};
+  return line;
 }
 
 }  // namespace
@@ -96,6 +158,12 @@ int main(int argc, char** argv) {
   app.add_option("--point-spacing", point_spacing_m, "Verification points: one per square of this size, m");
   app.add_option("--max-range", reloc.verification.max_range_m, "Verification points up to this range, m");
   app.add_option("--margin", reloc.ambiguity_margin, "Ambiguity margin")->capture_default_str();
+  app.add_option("--corroboration-min-score", reloc.corroboration_min_score,
+                 "Below the accept score: accept a pose two submaps agree on at this score (0: off)")
+      ->capture_default_str();
+  app.add_option("--min-query-features", reloc.min_query_features,
+                 "Queries with fewer features are not looked up (0: all are)")
+      ->capture_default_str();
   app.add_option("--max-features", reloc.features.max_features, "Features per map")->capture_default_str();
   app.add_flag("--unknown-as-free", reloc.features.unknown_as_free,
                "Render unknown cells white (walls only)");
@@ -201,8 +269,9 @@ int main(int argc, char** argv) {
     const double bow_median = Percentile(bow_ms, 0.5);
     summary["speed_up_median"] = bow_median > 0.0 ? Percentile(brute_ms, 0.5) / bow_median : 0.0;
   }
+  std::vector<wsdf::QueryOutcome> other_outcomes;
   if (!other_logs.empty()) {
-    std::vector<wsdf::QueryOutcome> others;
+    std::vector<wsdf::QueryOutcome>& others = other_outcomes;
     for (const std::string& path : other_logs) {
       const wsdf::carmen::CarmenLog other = wsdf::carmen::ReadCarmenLog(path);
       wsdf::ReferenceRun none;
@@ -220,48 +289,10 @@ int main(int argc, char** argv) {
   }
   if (!per_query_path.empty()) {
     std::ofstream out(per_query_path);
-    for (const auto& o : outcomes) {
-      nlohmann::json line = {{"scan", o.scan},
-                             {"status", wsdf::ToString(o.result.status)},
-                             {"score", o.result.score},
-                             {"confidence", o.result.confidence},
-                             {"error_m", o.error_m},
-                             {"error_deg", o.error_deg},
-                             {"total_ms", o.result.diagnostics.total_ms},
-                             {"extract_ms", o.result.diagnostics.extract_ms},
-                             {"verify_ms", o.result.diagnostics.verify_ms},
-                             {"ransac_ms", o.result.diagnostics.ransac_ms},
-                             {"whole_submap_searches", o.result.diagnostics.whole_submap_searches},
-                             {"whole_submap_ms", o.result.diagnostics.whole_submap_ms},
-                             {"cpu_ms", o.cpu_ms},
-                             {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
-                             {"query_features", o.result.diagnostics.query_features}};
-      nlohmann::json candidates = nlohmann::json::array();
-      for (const auto& c : o.result.diagnostics.candidates) {
-        nlohmann::json cj = {{"submap", c.submap_id},
-                             {"bow", c.bow_score},
-                             {"matches", c.descriptor_matches},
-                             {"inliers", c.inliers},
-                             {"hypothesis", c.has_hypothesis},
-                             {"searched", c.searched},
-                             {"whole_submap", c.whole_submap},
-                             {"score", c.match_score},
-                             {"found", c.found},
-                             {"ms", c.verify_ms}};
-        if (c.has_hypothesis && o.has_reference) {
-          const wsdf::Pose2D delta =
-              o.reference.inverse() * (c.T_global_sensor_hypothesis * bench.T_base_sensor.inverse());
-          cj["hypothesis_error_m"] = delta.translation().norm();
-          cj["hypothesis_error_deg"] = std::abs(delta.yaw()) * 57.29577951308232;
-        }
-        candidates.push_back(cj);
-      }
-      line["candidates"] = candidates;
-      if (o.brute_force.has_value())
-        line["brute_force"] = {{"status", wsdf::ToString(o.brute_force->status)},
-                               {"error_m", o.brute_error_m},
-                               {"submap", o.brute_force->submap_id},
-                               {"total_ms", o.brute_force->diagnostics.total_ms}};
+    for (const auto& o : outcomes) out << PerQueryLine(o, bench).dump() << "\n";
+    for (const auto& o : other_outcomes) {
+      nlohmann::json line = PerQueryLine(o, bench);
+      line["other_log"] = true;
       out << line.dump() << "\n";
     }
   }

@@ -30,6 +30,13 @@ QueryMap Query(const testing::SyntheticWorld& world, const Pose2D& start) {
 
 Pose2D LastPose(const Pose2D& start) { return start * Pose2D(0.08 * 11, 0.0, 0.02 * 11); }
 
+/// A relocaliser over every submap of `map`, at the identity (the submaps are in the world frame).
+std::unique_ptr<Relocaliser> MakeRelocaliser(const TestMap& map, const RelocaliserOptions& options) {
+  auto relocaliser = std::make_unique<Relocaliser>(map.vocabulary, options);
+  for (const auto& submap : map.submaps) relocaliser->AddSubmap(submap, Pose2D());
+  return relocaliser;
+}
+
 TEST(SubmapFeatureExtractor, FindsCornersInMetresInTheGridFrame) {
   const testing::SyntheticWorld world = testing::DistinctRooms(1, kSpacingM);
   const auto submap = testing::SubmapFromScans(world, 0, testing::PosesInRoom({4.0, 3.0}, 8, 0.0));
@@ -122,6 +129,79 @@ TEST(Relocaliser, IdenticalPlacesAreAmbiguousNotAGuess) {
   EXPECT_LT(result.confidence, 0.3);
   const RelocalisationResult brute = relocaliser.RelocaliseBruteForce(query.points_sensor);
   EXPECT_EQ(brute.status, RelocalisationStatus::kAmbiguous);
+}
+
+TEST(Relocaliser, TwoSubmapsAgreeingOnAPoseBelowTheAcceptScoreCorroborateIt) {
+  const int rooms = 3;
+  const testing::SyntheticWorld world = testing::DistinctRooms(rooms, kSpacingM);
+  TestMap map = BuildMap(world, rooms);
+  // A second submap of room 1 from other poses (as consecutive submaps share a place).
+  map.submaps.push_back(testing::SubmapFromScans(
+      world, rooms, testing::PosesInRoom(Eigen::Vector2d(kSpacingM + 4.5, 3.2), 8, 0.9)));
+  RelocaliserOptions options;
+  options.whole_submap_candidates = 0;
+  options.accept_score = 0.99;  // no single match is enough
+  options.top_k = static_cast<int>(map.submaps.size());
+  const auto corroborating = MakeRelocaliser(map, options);
+  options.corroboration_min_score = 0.0;
+  const auto single = MakeRelocaliser(map, options);
+  const Pose2D start(kSpacingM + 3.0, 2.5, 0.9);
+  const QueryMap query = Query(world, start);
+  const RelocalisationResult alone =
+      single->Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  EXPECT_EQ(alone.status, RelocalisationStatus::kNotFound) << "score " << alone.score;
+  const RelocalisationResult result =
+      corroborating->Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  ASSERT_EQ(result.status, RelocalisationStatus::kAccepted) << "score " << result.score;
+  EXPECT_LT(result.score, options.accept_score);
+  const int ids[] = {result.submap_id, result.corroborating_submap_id};
+  EXPECT_TRUE((ids[0] == 1 && ids[1] == rooms) || (ids[0] == rooms && ids[1] == 1))
+      << ids[0] << " " << ids[1];
+  const Pose2D error = LastPose(start).inverse() * result.T_global_sensor;
+  EXPECT_LT(error.translation().norm(), 0.1);
+  EXPECT_LT(std::abs(error.yaw()), 2.0 * std::numbers::pi / 180.0);
+  EXPECT_GT(result.confidence, 0.3);
+}
+
+TEST(Relocaliser, CorroboratedPosesInIdenticalPlacesAreAmbiguous) {
+  // Two identical rooms, each seen by two submaps: each room's pair agrees, and the two rooms score alike.
+  const testing::SyntheticWorld world = testing::IdenticalRooms(2, kSpacingM);
+  TestMap map = BuildMap(world, 2);
+  for (int r = 0; r < 2; ++r)
+    map.submaps.push_back(testing::SubmapFromScans(
+        world, 2 + r, testing::PosesInRoom(Eigen::Vector2d(r * kSpacingM + 4.5, 3.2), 8, 0.9)));
+  RelocaliserOptions options;
+  options.accept_score = 0.99;  // no single match is enough (all four score 0.66-0.70, measured)
+  const auto corroborating = MakeRelocaliser(map, options);
+  options.corroboration_min_score = 0.0;
+  const auto single = MakeRelocaliser(map, options);
+  const QueryMap query = Query(world, Pose2D(3.0, 2.5, 0.4));
+  // Brute force searches all four submaps (RANSAC's look-alike hypotheses are too rough here).
+  const RelocalisationResult result = corroborating->RelocaliseBruteForce(query.points_sensor);
+  std::size_t found = 0;
+  for (const VerifiedCandidate& c : result.diagnostics.candidates) found += c.found;
+  ASSERT_EQ(found, 4u);  // else the test would not test the rule
+  EXPECT_EQ(result.status, RelocalisationStatus::kAmbiguous) << "score " << result.score;
+  EXPECT_LT(result.confidence, 0.3);
+  EXPECT_EQ(single->RelocaliseBruteForce(query.points_sensor).status, RelocalisationStatus::kNotFound);
+}
+
+TEST(Relocaliser, AQueryWithTooFewFeaturesIsNotLookedUp) {
+  const testing::SyntheticWorld world = testing::DistinctRooms(2, kSpacingM);
+  const TestMap map = BuildMap(world, 2);
+  RelocaliserOptions options;
+  const QueryMap query = Query(world, Pose2D(3.0, 2.5, 0.2));
+  const RelocalisationResult found =
+      MakeRelocaliser(map, options)->Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  ASSERT_EQ(found.status, RelocalisationStatus::kAccepted);
+  EXPECT_FALSE(found.diagnostics.too_few_features);
+  options.min_query_features = static_cast<int>(found.diagnostics.query_features) + 1;
+  const RelocalisationResult result =
+      MakeRelocaliser(map, options)->Relocalise(query.grid, query.T_local_sensor, query.points_sensor);
+  EXPECT_EQ(result.status, RelocalisationStatus::kNotFound);
+  EXPECT_TRUE(result.diagnostics.too_few_features);
+  EXPECT_EQ(result.diagnostics.query_features, found.diagnostics.query_features);
+  EXPECT_TRUE(result.diagnostics.candidates.empty());
 }
 
 TEST(Relocaliser, APlaceNotInTheMapIsNotFound) {
