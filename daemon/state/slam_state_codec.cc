@@ -77,6 +77,10 @@ void ToProto(const FrontEndOptions& o, state::MapOptions* out) {
   out->set_hector_levels(o.hector_gn.levels);
   ToProto(o.hector_gn.map, out->mutable_hector_map());
   out->set_scans_per_submap(o.submaps.scans_per_submap);
+  out->set_submap_min_path_length_m(o.submaps.min_path_length_m);
+  out->set_max_scans_per_submap(o.submaps.max_scans_per_submap);
+  out->set_submap_max_path_length_m(o.submaps.max_path_length_m);
+  out->set_min_scans_per_submap(o.submaps.min_scans_per_submap);
   ToProto(o.submaps.grid, out->mutable_submap_grid());
   ToProto(o.T_base_sensor, out->mutable_t_base_sensor());
 }

@@ -49,6 +49,7 @@ bool SlamStateProtoReader::ReadOccupancyOptions(const state::OccupancyGridOption
 
 bool SlamStateProtoReader::ReadMapOptions(const state::MapOptions& message, FrontEndOptions* options) {
   FrontEndOptions map;
+  map.submaps = base_.submaps;  // what an older file does not say stays as configured
   if (!ParseFrontEndKind(message.front_end_kind(), &map.kind))
     return Fail("unknown front-end kind '" + message.front_end_kind() + "'");
   WsdfMapOptions& w = map.wsdf_lm.map;
@@ -63,7 +64,12 @@ bool SlamStateProtoReader::ReadMapOptions(const state::MapOptions& message, Fron
   w.weight.skip_ratio = message.wsdf_weight_skip_ratio();
   w.weight.max_accumulated_weight = message.wsdf_weight_max_accumulated_weight();
   map.hector_gn.levels = message.hector_levels();
-  map.submaps.scans_per_submap = message.scans_per_submap();
+  SubmapOptions& submaps = map.submaps;
+  submaps.scans_per_submap = message.scans_per_submap();
+  if (message.has_submap_min_path_length_m()) submaps.min_path_length_m = message.submap_min_path_length_m();
+  if (message.has_max_scans_per_submap()) submaps.max_scans_per_submap = message.max_scans_per_submap();
+  if (message.has_submap_max_path_length_m()) submaps.max_path_length_m = message.submap_max_path_length_m();
+  if (message.has_min_scans_per_submap()) submaps.min_scans_per_submap = message.min_scans_per_submap();
   if (!ReadOccupancyOptions(message.hector_map(), &map.hector_gn.map) ||
       !ReadOccupancyOptions(message.submap_grid(), &map.submaps.grid) ||
       !ReadPose(message.t_base_sensor(), "T_base_sensor", &map.T_base_sensor))

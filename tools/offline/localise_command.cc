@@ -61,16 +61,17 @@ int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& 
                        std::size_t max_scans, const std::string& trajectory_path,
                        const std::string& summary_json, OutputSet* outputs) {
   const auto load_start = std::chrono::steady_clock::now();
+  SlamSystemOptions built;  // what --slam would have built with this configuration
+  built.front_end = configured;
+  const FrontEndOptions expected = SlamSystem::WithSubmaps(built);
   SlamState map;
   std::string error;
-  if (!LoadSlamStateFile(command.load_state, configured, &map, &error)) {
+  // `expected` as the base: what a file written before some option existed does not say is as built.
+  if (!LoadSlamStateFile(command.load_state, expected, &map, &error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());
     return 2;
   }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
-  SlamSystemOptions built;  // what --slam would have built with this configuration
-  built.front_end = configured;
-  const FrontEndOptions expected = SlamSystem::WithSubmaps(built);
   if (const std::string difference = MapShapeDifference(expected, map.front_end); !difference.empty())
     std::fprintf(stderr, "wsdf-offline: the map imposes its own shape (configured vs saved: %s)\n",
                  difference.c_str());

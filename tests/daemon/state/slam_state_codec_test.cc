@@ -221,5 +221,42 @@ TEST(SlamStateCodec, LoadedMapShapeOverridesTheConfiguredOne) {
             "front_end.wsdf_lm.map.resolution_m: 0.10000000000000001 vs 0.050000000000000003");
 }
 
+TEST(SlamStateCodec, SubmapPathOptionsRoundTripAndAnOlderFileKeepsTheConfiguredOnes) {
+  SlamState original = DescribedState(FrontEndKind::kWsdfLm);
+  SubmapOptions& submaps = original.front_end.submaps;
+  submaps.min_path_length_m = 5.0;
+  submaps.max_scans_per_submap = 300;
+  submaps.max_path_length_m = 40.0;
+  submaps.min_scans_per_submap = 12;
+  const std::string bytes = EncodeSlamState(original);
+  SlamState loaded;
+  std::string error;
+  ASSERT_TRUE(DecodeSlamState(bytes, FrontEndOptions{}, &loaded, &error)) << error;
+  EXPECT_EQ(MapShapeDifference(loaded.front_end, original.front_end), "");
+  EXPECT_EQ(loaded.front_end.submaps.max_path_length_m, 40.0);
+  EXPECT_EQ(loaded.front_end.submaps.min_scans_per_submap, 12);
+  // A file written before these fields existed: the configured values stay.
+  state::SlamState message;
+  ASSERT_TRUE(message.ParseFromString(bytes.substr(20, bytes.size() - 24)));
+  state::MapOptions* map_options = message.mutable_map_options();
+  map_options->clear_submap_min_path_length_m();
+  map_options->clear_max_scans_per_submap();
+  map_options->clear_submap_max_path_length_m();
+  map_options->clear_min_scans_per_submap();
+  FrontEndOptions configured;
+  configured.submaps.max_path_length_m = 25.0;
+  configured.submaps.min_scans_per_submap = 7;
+  SlamState older;
+  ASSERT_TRUE(DecodeSlamStatePayload(message.SerializeAsString(), configured, &older, &error)) << error;
+  EXPECT_EQ(older.front_end.submaps.max_path_length_m, 25.0);
+  EXPECT_EQ(older.front_end.submaps.min_scans_per_submap, 7);
+  EXPECT_EQ(older.front_end.submaps.min_path_length_m, configured.submaps.min_path_length_m);
+  EXPECT_EQ(older.front_end.submaps.scans_per_submap, original.front_end.submaps.scans_per_submap);
+  // A saved value the options refuse is refused, not loaded.
+  map_options->set_min_scans_per_submap(1);
+  EXPECT_FALSE(DecodeSlamStatePayload(message.SerializeAsString(), configured, &older, &error));
+  EXPECT_NE(error.find("min_scans_per_submap"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace wsdf
