@@ -17,6 +17,10 @@ state:
                                  # bag-of-words vocabulary (relative to this file; config/vocabulary/README.md
                                  # says how it was trained). "" = branch and bound over the submaps instead.
                                  # Mapping mode: saved states carry each submap's description in it.
+  loop_closure_vocabulary: ""    # mapping mode: with a vocabulary, every finished submap is also looked up
+                                 # by appearance among the older ones, and a proposed place is searched by
+                                 # the back-end like any loop-closure candidate (~37 ms per finished submap on
+                                 # the back-end thread; docs/BENCHMARKS.md §9.10). "" = off.
 
 lidar:                           # RoboSense LiDAR over UDP
   model: rs16                    # rs16 | helios16p

@@ -92,6 +92,12 @@ struct StateConfig {
   /// submap's description in this vocabulary (features and bag of words), which localisation mode with the
   /// same vocabulary loads instead of describing every submap again.
   std::filesystem::path relocalisation_vocabulary;
+  /// Mapping mode: with a vocabulary, every finished submap is also looked up by appearance among the older
+  /// ones and a proposed place is searched by the back-end like a loop-closure candidate
+  /// (BowLoopClosureProposer; docs/BENCHMARKS.md §9.10: finds closures beyond the search distance, ~37 ms per
+  /// finished submap on the back-end thread). Empty (the default): off. Relative paths are relative to the
+  /// config file.
+  std::filesystem::path loop_closure_vocabulary;
 
   /// The file a save under `name` writes the state to, and the file `load_state` names.
   static std::string StateFileName(const std::string& name) { return name + ".wsdfstate"; }

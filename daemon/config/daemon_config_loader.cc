@@ -56,11 +56,14 @@ void ReadState(YamlFields fields, const std::filesystem::path& base_directory, S
   fields.Read("load_state", &state->load_state);
   if (!state->load_state.empty() && !daemon::IsValidMapName(state->load_state))
     fields.Error("load_state", "expected a map name of 1 to 64 [A-Za-z0-9_-] (never a path), or \"\"");
-  std::string vocabulary = state->relocalisation_vocabulary.string();
-  fields.Read("relocalisation_vocabulary", &vocabulary);
-  state->relocalisation_vocabulary = vocabulary;
-  if (!vocabulary.empty() && state->relocalisation_vocabulary.is_relative())
-    state->relocalisation_vocabulary = base_directory / state->relocalisation_vocabulary;
+  const auto read_path = [&](const char* key, std::filesystem::path* path) {
+    std::string value = path->string();
+    fields.Read(key, &value);
+    *path = value;
+    if (!value.empty() && path->is_relative()) *path = base_directory / *path;
+  };
+  read_path("relocalisation_vocabulary", &state->relocalisation_vocabulary);
+  read_path("loop_closure_vocabulary", &state->loop_closure_vocabulary);
   fields.Finish();
 }
 

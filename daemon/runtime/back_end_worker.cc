@@ -149,6 +149,9 @@ void BackEndWorker::PublishCounters() {
   stats_.loop_closures_tried.store(s.loop_closures_tried, std::memory_order_relaxed);
   stats_.loop_closures_accepted.store(s.loop_closures_accepted, std::memory_order_relaxed);
   stats_.loop_closures_rejected.store(s.loop_closures_rejected, std::memory_order_relaxed);
+  stats_.appearance_queries.store(s.appearance_queries, std::memory_order_relaxed);
+  stats_.appearance_proposals.store(s.appearance_proposals, std::memory_order_relaxed);
+  stats_.appearance_closures.store(s.appearance_closures, std::memory_order_relaxed);
   stats_.optimizations.store(s.optimizations, std::memory_order_relaxed);
   stats_.searches_skipped.store(s.searches_skipped, std::memory_order_relaxed);
   stats_.optimization_s_total.store(s.optimizer_solve_time_s, std::memory_order_relaxed);

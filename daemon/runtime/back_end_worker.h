@@ -71,6 +71,9 @@ struct BackEndStats {
   std::atomic<std::uint64_t> loop_closures_tried{0};
   std::atomic<std::uint64_t> loop_closures_accepted{0};
   std::atomic<std::uint64_t> loop_closures_rejected{0};
+  std::atomic<std::uint64_t> appearance_queries{0};  ///< With a loop-closure proposer (else 0).
+  std::atomic<std::uint64_t> appearance_proposals{0};
+  std::atomic<std::uint64_t> appearance_closures{0};
   std::atomic<std::uint64_t> optimizations{0};
   std::atomic<std::uint64_t> searches_skipped{0};  ///< Loop-closure searches skipped while behind/stopping.
   std::atomic<double> optimization_s_total{0.0};   ///< Ceres' solve time, summed.
@@ -109,6 +112,10 @@ class BackEndWorker {
   /// use the descriptions). Before Start().
   void SetDescriptionVocabulary(std::shared_ptr<const Vocabulary> vocabulary,
                                 const RelocaliserOptions& options);
+  /// Loop closures proposed by appearance (SlamBackEnd::SetLoopClosureProposer). Before Start.
+  void SetLoopClosureProposer(std::shared_ptr<LoopClosureProposer> proposer) {
+    slam_.SetLoopClosureProposer(std::move(proposer));
+  }
   void Start();
   /// Queues a scan from the front-end (never blocks; see BackEndWorkerOptions::queue_capacity).
   void Submit(BackEndScan&& scan) { scans_.Push(std::move(scan)); }

@@ -11,6 +11,7 @@
 #include <boost/asio/post.hpp>
 #pragma GCC diagnostic pop
 
+#include "core/relocalisation/bow_loop_closure_proposer.h"
 #include "core/slam/slam_system.h"
 #include "daemon/files/vocabulary_file.h"
 #include "daemon/runtime/process_cpu_meter.h"
@@ -100,6 +101,16 @@ std::string Pipeline::Start() {
     logger_->info("saved states will describe their submaps for relocalisation with {}",
                   config_.state.relocalisation_vocabulary.string());
     back_end_.SetDescriptionVocabulary(std::move(vocabulary), config_.localisation.appearance.relocaliser);
+  }
+  if (!localisation_ && !config_.state.loop_closure_vocabulary.empty()) {
+    std::string error;
+    std::shared_ptr<const Vocabulary> vocabulary =
+        LoadVocabularyFile(config_.state.loop_closure_vocabulary, &error);
+    if (!vocabulary) return "state.loop_closure_vocabulary: " + error;
+    logger_->info("loop closures are also proposed by appearance with {}",
+                  config_.state.loop_closure_vocabulary.string());
+    back_end_.SetLoopClosureProposer(std::make_shared<BowLoopClosureProposer>(
+        std::move(vocabulary), BowLoopClosureProposer::DefaultOptions()));
   }
   std::optional<robosense::RoboSenseCalibration> calibration;
   if (!config_.lidar.calibration_file.empty()) {
@@ -653,6 +664,10 @@ nlohmann::json Pipeline::Status() const {
        {{"tried", be.loop_closures_tried.load()},
         {"accepted", be.loop_closures_accepted.load()},
         {"rejected", be.loop_closures_rejected.load()}}},
+      {"appearance",
+       {{"queries", be.appearance_queries.load()},
+        {"proposals", be.appearance_proposals.load()},
+        {"closures", be.appearance_closures.load()}}},
       {"optimizations", be.optimizations.load()},
       {"loop_closure_searches_skipped", be.searches_skipped.load()},
       {"optimization_s_total", be.optimization_s_total.load()},

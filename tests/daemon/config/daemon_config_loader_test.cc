@@ -78,6 +78,11 @@ TEST(DaemonConfigLoaderTest, TheRelocalisationVocabularyIsRelativeToTheConfigFil
       "can: {enabled: false}\nstate: {relocalisation_vocabulary: /opt/x.voc}\n", "/etc/wsdf-slam", &errors);
   ASSERT_TRUE(absolute) << Joined(errors);
   EXPECT_EQ(absolute->state.relocalisation_vocabulary, std::filesystem::path("/opt/x.voc"));
+  const std::optional<DaemonConfig> loop = ParseDaemonConfig(
+      "can: {enabled: false}\nstate: {loop_closure_vocabulary: v/y.voc}\n", "/etc/wsdf-slam", &errors);
+  ASSERT_TRUE(loop) << Joined(errors);
+  EXPECT_EQ(loop->state.loop_closure_vocabulary, std::filesystem::path("/etc/wsdf-slam/v/y.voc"));
+  EXPECT_TRUE(DaemonConfig{}.state.loop_closure_vocabulary.empty());  // off unless configured
 }
 
 TEST(DaemonConfigLoaderTest, TheLiveViewSectionIsReadStrictly) {

@@ -261,6 +261,30 @@ TEST_F(PipelineTest, SavedStateCarriesTheSubmapDescriptions) {
   EXPECT_TRUE(localisation.Stop());
 }
 
+TEST_F(PipelineTest, LoopClosuresAreProposedByAppearanceWithAVocabulary) {
+  // Small submaps, so that the short recording (19 nodes) finishes several.
+  DaemonConfig config = Config(true, false, "", "slam: {scans_per_submap: 4, min_scans_per_submap: 2}\n");
+  config.state.loop_closure_vocabulary =
+      std::filesystem::path(WSDF_SOURCE_DIR) / "config/vocabulary/wsdf-orb-k10d3.voc";
+  Pipeline mapping(config, Logger());
+  ASSERT_EQ(mapping.Start(), "");
+  SendRecording(mapping, true);
+  const nlohmann::json status = mapping.Status();
+  ASSERT_TRUE(mapping.Stop());
+  const nlohmann::json& appearance = status["back_end"]["appearance"];
+  EXPECT_GE(status["back_end"]["finished_submaps"].get<int>(), 2) << status["back_end"].dump();
+  EXPECT_GE(appearance["queries"].get<int>(), 1) << status["back_end"].dump();
+  // Without one: off, and a vocabulary that cannot be read is a configuration error before any socket.
+  Pipeline plain(Config(true), Logger());
+  ASSERT_EQ(plain.Start(), "");
+  EXPECT_EQ(plain.Status()["back_end"]["appearance"]["queries"], 0);
+  EXPECT_TRUE(plain.Stop());
+  config.state.loop_closure_vocabulary = dir_ / "missing.voc";
+  Pipeline missing(config, Logger());
+  EXPECT_EQ(missing.Start().rfind("state.loop_closure_vocabulary: ", 0), 0u);
+  EXPECT_EQ(missing.msop_port(), 0);
+}
+
 TEST_F(PipelineTest, ABadStateFileIsRefusedBeforeAnySocketOpens) {
   std::filesystem::create_directories(dir_ / "state");
   std::ofstream(dir_ / "state" / "cut.wsdfstate", std::ios::binary) << "WSDFSTAT\x01";
