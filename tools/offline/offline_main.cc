@@ -29,6 +29,7 @@
 #include "tools/offline/offline_runner.h"
 #include "tools/offline/pcap_input.h"
 #include "tools/offline/progress_bar.h"
+#include "tools/offline/relocalise_benchmark_command.h"
 #include "tools/offline/slam_offline_runner.h"
 
 namespace {
@@ -165,6 +166,23 @@ int main(int argc, char** argv) {
       ->needs(slam_flag)
       ->check(CLI::ExistingFile);
   wsdf::AddLocaliseOptions(app, slam_flag, &localise);
+  std::string relocalise_benchmark;
+  auto* benchmark_option =
+      app.add_option(
+             "--relocalise-benchmark", relocalise_benchmark,
+             "issue 9's relocalisation benchmark with this vocabulary (e.g. "
+             "config/vocabulary/wsdf-orb-k10d3.voc): a --slam run's first-half map, every 2nd "
+             "second-half scan near it relocalised with no prior, brute force on every 3rd; prints the "
+             "JSON summary; --trajectory gets the reference (the --slam poses); wsdf-reloc-bench has "
+             "every setting")
+          ->check(CLI::ExistingFile)
+          ->excludes(slam_flag)
+          ->excludes("--localise")
+          ->excludes("--load-state");
+  std::size_t brute_force_every = 3;
+  app.add_option("--brute-force-every", brute_force_every,
+                 "with --relocalise-benchmark: brute force over every submap on every n-th query (0: none)")
+      ->needs(benchmark_option);
   app.add_option(
          "--threads", threads,
          "with --slam: threads (1: all on one; more: the back-end on its own thread and its loop-closure "
@@ -187,9 +205,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wsdf-offline: give a CARMEN LOG or --pcap CAPTURE\n");
     return 2;
   }
-  if (localise.enabled() != map_prefix.empty()) {
-    std::fprintf(stderr, localise.enabled() ? "wsdf-offline: --localise writes no map: leave out --map\n"
-                                            : "wsdf-offline: --map is required\n");
+  const bool benchmark = !relocalise_benchmark.empty();
+  if ((localise.enabled() || benchmark) != map_prefix.empty()) {
+    std::fprintf(stderr, map_prefix.empty() ? "wsdf-offline: --map is required\n"
+                         : localise.enabled()
+                             ? "wsdf-offline: --localise writes no map: leave out --map\n"
+                             : "wsdf-offline: --relocalise-benchmark writes no map: leave out --map\n");
     return 2;
   }
 
@@ -225,7 +246,7 @@ int main(int argc, char** argv) {
   wsdf::OutputSet outputs;
   std::string error;
   std::vector<std::string> output_paths{trajectory_path};
-  if (!localise.enabled())
+  if (!localise.enabled() && !benchmark)
     for (const std::string& name : wsdf::MapFileNames(map_prefix)) output_paths.push_back(name);
   if (!summary_json.empty()) output_paths.push_back(summary_json);
   if (!save_state.empty()) output_paths.push_back(save_state);
@@ -262,6 +283,10 @@ int main(int argc, char** argv) {
   if (!load_vocabulary(state_vocabulary, "--state-vocabulary", &description_vocabulary) ||
       !load_vocabulary(loop_closure_vocabulary, "--loop-closure-vocabulary", &proposal_vocabulary))
     return 2;
+  if (benchmark) {
+    return wsdf::RunRelocaliseBenchmarkCommand(log, slam_options, relocalise_benchmark, brute_force_every,
+                                               max_scans, trajectory_path, summary_json, &outputs);
+  }
   if (localise.enabled()) {
     return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,
                                     summary_json, &outputs);

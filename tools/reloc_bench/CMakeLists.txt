@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(wsdf_reloc_bench STATIC relocalisation_benchmark.cc)
-target_link_libraries(wsdf_reloc_bench PUBLIC wsdf_relocalisation wsdf_drivers)
+add_library(wsdf_reloc_bench STATIC relocalisation_benchmark.cc relocalisation_benchmark_report.cc)
+target_link_libraries(wsdf_reloc_bench PUBLIC wsdf_relocalisation wsdf_drivers nlohmann_json::nlohmann_json)
 wsdf_target_options(wsdf_reloc_bench)
 
 add_executable(wsdf-reloc-bench reloc_bench_main.cc)

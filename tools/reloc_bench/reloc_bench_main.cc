@@ -26,107 +26,7 @@
 #include "daemon/state/slam_state_file.h"
 #include "daemon/version/build_info.h"
 #include "tools/reloc_bench/relocalisation_benchmark.h"
-
-namespace {
-
-double Percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
-  return values[index];
-}
-
-nlohmann::json Summarise(const std::vector<wsdf::QueryOutcome>& outcomes, bool brute) {
-  std::size_t n = 0, accepted = 0, ambiguous = 0, ok_tight = 0, ok_loose = 0, corroborated = 0,
-              too_few_features = 0;
-  std::vector<double> times_ms, build_ms, cpu_ms;
-  for (const wsdf::QueryOutcome& o : outcomes) {
-    if (brute && !o.brute_force.has_value()) continue;
-    const wsdf::RelocalisationResult& r = brute ? *o.brute_force : o.result;
-    const double e_m = brute ? o.brute_error_m : o.error_m, e_deg = brute ? o.brute_error_deg : o.error_deg;
-    ++n;
-    accepted += r.status == wsdf::RelocalisationStatus::kAccepted;
-    ambiguous += r.status == wsdf::RelocalisationStatus::kAmbiguous;
-    corroborated += r.status == wsdf::RelocalisationStatus::kAccepted && r.corroborating_submap_id >= 0;
-    too_few_features += r.diagnostics.too_few_features;
-    ok_tight += e_m >= 0.0 && e_m <= 0.1 && e_deg <= 2.0;
-    ok_loose += e_m >= 0.0 && e_m <= 0.3 && e_deg <= 3.0;
-    times_ms.push_back(r.diagnostics.total_ms);
-    build_ms.push_back(o.build_ms);
-    if (!brute) cpu_ms.push_back(o.cpu_ms);
-  }
-  const double dn = n > 0 ? static_cast<double>(n) : 1.0;
-  return {{"queries", n},
-          {"accepted", accepted},
-          {"ambiguous", ambiguous},
-          {"not_found", n - accepted - ambiguous},
-          {"accepted_corroborated", corroborated},
-          {"too_few_features", too_few_features},
-          {"success_0.1m_2deg", static_cast<double>(ok_tight) / dn},
-          {"success_0.3m_3deg", static_cast<double>(ok_loose) / dn},
-          {"wrong_accepted", accepted - ok_loose},
-          {"time_ms", {{"median", Percentile(times_ms, 0.5)}, {"p95", Percentile(times_ms, 0.95)}}},
-          {"cpu_ms", {{"median", Percentile(cpu_ms, 0.5)}, {"p95", Percentile(cpu_ms, 0.95)}}},
-          {"query_map_build_ms", {{"median", Percentile(build_ms, 0.5)}}}};
-}
-
-/// One JSON line of --per-query: the answer, its timings and every candidate (with, where the query has a
-/// reference pose, the errors of its RANSAC hypothesis and of its branch-and-bound pose).
-nlohmann::json PerQueryLine(const wsdf::QueryOutcome& o, const wsdf::RelocBenchOptions& bench) {
-  nlohmann::json line = {{"scan", o.scan},
-                         {"status", wsdf::ToString(o.result.status)},
-                         {"score", o.result.score},
-                         {"confidence", o.result.confidence},
-                         {"error_m", o.error_m},
-                         {"error_deg", o.error_deg},
-                         {"total_ms", o.result.diagnostics.total_ms},
-                         {"extract_ms", o.result.diagnostics.extract_ms},
-                         {"verify_ms", o.result.diagnostics.verify_ms},
-                         {"ransac_ms", o.result.diagnostics.ransac_ms},
-                         {"whole_submap_searches", o.result.diagnostics.whole_submap_searches},
-                         {"whole_submap_ms", o.result.diagnostics.whole_submap_ms},
-                         {"cpu_ms", o.cpu_ms},
-                         {"skipped_no_hypothesis", o.result.diagnostics.skipped_no_hypothesis},
-                         {"query_features", o.result.diagnostics.query_features},
-                         {"too_few_features", o.result.diagnostics.too_few_features},
-                         {"corroborating_submap", o.result.corroborating_submap_id}};
-  nlohmann::json candidates = nlohmann::json::array();
-  for (const auto& c : o.result.diagnostics.candidates) {
-    nlohmann::json cj = {{"submap", c.submap_id},
-                         {"bow", c.bow_score},
-                         {"matches", c.descriptor_matches},
-                         {"inliers", c.inliers},
-                         {"hypothesis", c.has_hypothesis},
-                         {"searched", c.searched},
-                         {"whole_submap", c.whole_submap},
-                         {"whole_submap_pose", c.whole_submap_pose},
-                         {"score", c.match_score},
-                         {"found", c.found},
-                         {"ms", c.verify_ms}};
-    if (c.found) cj["found_pose"] = {c.T_global_sensor.x(), c.T_global_sensor.y(), c.T_global_sensor.yaw()};
-    if (o.has_reference) {
-      // Errors of the RANSAC hypothesis and of the pose that branch and bound found (in base frame).
-      const auto error = [&](const wsdf::Pose2D& T_global_sensor, const char* prefix) {
-        const wsdf::Pose2D delta = o.reference.inverse() * (T_global_sensor * bench.T_base_sensor.inverse());
-        cj[std::string(prefix) + "_error_m"] = delta.translation().norm();
-        cj[std::string(prefix) + "_error_deg"] =
-            std::abs(wsdf::NormalizeAngle(delta.yaw())) * 180.0 / std::numbers::pi;
-      };
-      if (c.has_hypothesis) error(c.T_global_sensor_hypothesis, "hypothesis");
-      if (c.found) error(c.T_global_sensor, "found");
-    }
-    candidates.push_back(cj);
-  }
-  line["candidates"] = candidates;
-  if (o.brute_force.has_value())
-    line["brute_force"] = {{"status", wsdf::ToString(o.brute_force->status)},
-                           {"error_m", o.brute_error_m},
-                           {"submap", o.brute_force->submap_id},
-                           {"total_ms", o.brute_force->diagnostics.total_ms}};
-  return line;
-}
-
-}  // namespace
+#include "tools/reloc_bench/relocalisation_benchmark_report.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Relocalisation benchmark: bag of words + branch and bound against brute force"};
@@ -232,66 +132,35 @@ int main(int argc, char** argv) {
     run = wsdf::ReferenceRunFromState(log, state);
   }
   const double map_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - map_start).count();
-  const auto db_start = std::chrono::steady_clock::now();
-  wsdf::Relocaliser relocaliser(vocabulary, reloc);
-  std::size_t features = 0;
-  for (const auto& [submap, T_global_grid] : run.map_submaps)
-    features += relocaliser.AddSubmap(submap, T_global_grid);
-  const double db_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - db_start).count();
-  wsdf::QueryMapOptions query_options;
-  query_options.front_end = slam_options.front_end;
-  query_options.grid = wsdf::SubmapOptions{}.grid;
-  query_options.point_spacing_m = point_spacing_m;
-  const wsdf::QueryMapBuilder builder(query_options);
-  const std::vector<std::size_t> queries = wsdf::SelectQueries(run, bench);
-  std::cerr << "map: " << run.map_submaps.size() << " submaps (" << features << " features) from scans < "
-            << run.first_half_end << " in " << map_s << " s; " << queries.size() << " queries\n";
-  const std::vector<wsdf::QueryOutcome> outcomes =
-      wsdf::RunQueries(log, run, queries, relocaliser, builder, bench);
-
-  nlohmann::json summary = {{"log", log_path},
-                            {"vocabulary", vocabulary_path},
-                            {"words", vocabulary->num_words()},
-                            {"map_submaps", run.map_submaps.size()},
-                            {"map_features", features},
-                            {"reference_run_s", map_s},
-                            {"database_build_s", db_s},
-                            {"bow", Summarise(outcomes, false)}};
-  if (bench.brute_force_every > 0) {
-    summary["brute_force"] = Summarise(outcomes, true);
-    // Speed-up on the same queries.
-    std::vector<double> bow_ms, brute_ms;
-    for (const auto& o : outcomes)
-      if (o.brute_force.has_value()) {
-        bow_ms.push_back(o.result.diagnostics.total_ms);
-        brute_ms.push_back(o.brute_force->diagnostics.total_ms);
-      }
-    const double bow_median = Percentile(bow_ms, 0.5);
-    summary["speed_up_median"] = bow_median > 0.0 ? Percentile(brute_ms, 0.5) / bow_median : 0.0;
+  std::vector<wsdf::carmen::CarmenLog> others;
+  others.reserve(other_logs.size());
+  wsdf::RelocBenchRequest request;
+  try {
+    for (const std::string& path : other_logs) others.push_back(wsdf::carmen::ReadCarmenLog(path));
+  } catch (const std::exception& e) {
+    std::cerr << "wsdf-reloc-bench: " << e.what() << "\n";
+    return 1;
   }
-  std::vector<wsdf::QueryOutcome> other_outcomes;
-  if (!other_logs.empty()) {
-    std::vector<wsdf::QueryOutcome>& others = other_outcomes;
-    for (const std::string& path : other_logs) {
-      const wsdf::carmen::CarmenLog other = wsdf::carmen::ReadCarmenLog(path);
-      wsdf::ReferenceRun none;
-      none.T_global_base.assign(other.scans.size(), wsdf::Pose2D());
-      none.has_pose.assign(other.scans.size(), 0);
-      std::vector<std::size_t> other_queries;
-      for (std::size_t i = bench.window_scans; i < other.scans.size(); i += other_every)
-        other_queries.push_back(i);
-      wsdf::RelocBenchOptions other_bench = bench;
-      other_bench.brute_force_every = 0;
-      auto o = wsdf::RunQueries(other, none, other_queries, relocaliser, builder, other_bench);
-      others.insert(others.end(), o.begin(), o.end());
-    }
-    summary["false_relocalisation"] = Summarise(others, false);
-  }
+  for (const wsdf::carmen::CarmenLog& other : others) request.other_logs.push_back(&other);
+  request.other_every = other_every;
+  request.relocaliser = reloc;
+  request.bench = bench;
+  request.query.front_end = slam_options.front_end;
+  request.query.grid = wsdf::SubmapOptions{}.grid;
+  request.query.point_spacing_m = point_spacing_m;
+  std::cerr << "map: from scans < " << run.first_half_end << " in " << map_s << " s\n";
+  const wsdf::RelocBenchReport report = wsdf::RunRelocBench(log, run, vocabulary, request);
+  nlohmann::json summary = report.summary;
+  summary["log"] = log_path;
+  summary["vocabulary"] = vocabulary_path;
+  summary["reference_run_s"] = map_s;
+  const std::vector<wsdf::QueryOutcome>& outcomes = report.outcomes;
+  const std::vector<wsdf::QueryOutcome>& other_outcomes = report.other_outcomes;
   if (!per_query_path.empty()) {
     std::ofstream out(per_query_path);
-    for (const auto& o : outcomes) out << PerQueryLine(o, bench).dump() << "\n";
+    for (const auto& o : outcomes) out << wsdf::PerQueryLine(o, bench).dump() << "\n";
     for (const auto& o : other_outcomes) {
-      nlohmann::json line = PerQueryLine(o, bench);
+      nlohmann::json line = wsdf::PerQueryLine(o, bench);
       line["other_log"] = true;
       out << line.dump() << "\n";
     }

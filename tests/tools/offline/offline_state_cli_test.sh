@@ -85,6 +85,26 @@ expect 107 "--loop-closure-vocabulary requires --slam" "$offline" "$log" --traje
   --map "$tmp/run/m" --loop-closure-vocabulary "$vocabulary"
 nothing_in "$tmp/run"
 
+# --relocalise-benchmark: issue 9's benchmark on the first 1500 scans (48 queries; brute force, seconds
+# each, left out), the JSON on stdout and in --summary-json, the --slam reference trajectory; it writes no
+# map; a bad vocabulary writes nothing.
+"$offline" "$log" --relocalise-benchmark "$vocabulary" --brute-force-every 0 --max-scans 1500 \
+  --trajectory "$tmp/ref.tum" --summary-json "$tmp/bench.json" >"$tmp/bench.out"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); b=d['bow']
+sys.exit(0 if d['map_submaps'] > 0 and b['queries'] > 0 and 0 <= b['success_0.1m_2deg'] <= 1 and
+         b['wrong_accepted'] == 0 and 'brute_force' not in d else 1)" "$tmp/bench.json" ||
+  fail "no benchmark summary: $(cat "$tmp/bench.json")"
+cmp -s <(python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1])), indent=2))" "$tmp/bench.json") \
+  <(python3 -c "import json,sys; print(json.dumps(json.load(sys.stdin), indent=2))" <"$tmp/bench.out") ||
+  fail "stdout and --summary-json differ"
+[[ $(grep -vc '^#' "$tmp/ref.tum") -gt 1000 ]] || fail "no reference trajectory"
+expect 2 "--relocalise-benchmark writes no map" "$offline" "$log" --relocalise-benchmark "$vocabulary" \
+  --trajectory "$tmp/run/x.tum" --map "$tmp/run/m"
+nothing_in "$tmp/run"
+expect 2 "--relocalise-benchmark: .*garbage\\.voc: not a wsdf vocabulary" "$offline" "$log" \
+  --relocalise-benchmark "$tmp/garbage.voc" --max-scans 20 --trajectory "$tmp/run/x.tum"
+nothing_in "$tmp/run"
+
 # --localise writes no map, and --save-state needs --slam.
 expect 2 "--localise writes no map" "$offline" "$log" --load-state "$tmp/map.wsdfstate" --localise \
   --trajectory "$tmp/run/x.tum" --map "$tmp/run/m"
