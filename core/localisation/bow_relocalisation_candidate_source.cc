@@ -7,17 +7,6 @@
 #include "core/localisation/saved_submap_appearance.h"
 
 namespace wsdf {
-namespace {
-
-QueryMapOptions MakeQueryOptions(const SlamState& map, double point_spacing_m) {
-  QueryMapOptions options;
-  options.front_end = map.front_end;
-  options.grid = map.front_end.submaps.grid;  // the map's submaps' grid: same resolution as the query's
-  options.point_spacing_m = point_spacing_m;
-  return options;
-}
-
-}  // namespace
 
 RelocaliserOptions BowRelocalisationOptions::DefaultRelocaliserOptions() {
   RelocaliserOptions options;
@@ -42,7 +31,7 @@ BowRelocalisationCandidateSource::BowRelocalisationCandidateSource(
     : options_(options),
       T_base_sensor_(map.front_end.T_base_sensor),
       relocaliser_(std::move(vocabulary), options.relocaliser),
-      builder_(MakeQueryOptions(map, options.point_spacing_m)) {
+      builder_(QueryMapOptions::ForMap(map.front_end, options.point_spacing_m)) {
   assert(options_.Validate().empty());
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < map.submaps.size(); ++i) {

@@ -10,6 +10,14 @@
 
 namespace wsdf {
 
+QueryMapOptions QueryMapOptions::ForMap(const FrontEndOptions& map_front_end, double point_spacing_m) {
+  QueryMapOptions options;
+  options.front_end = map_front_end;
+  options.grid = map_front_end.submaps.grid;  // the map's submaps' grid: same resolution as the query's
+  options.point_spacing_m = point_spacing_m;
+  return options;
+}
+
 std::string QueryMapOptions::Validate() const {
   FrontEndOptions fe = front_end;
   fe.submaps.scans_per_submap = 0;

@@ -24,6 +24,8 @@ struct QueryMapOptions {
   /// Verification points: one per square of this size (metres), so the branch-and-bound cost stays bounded.
   double point_spacing_m = 0.10;
 
+  /// The queries for a map made with `map_front_end`: its front-end, its submaps' grid.
+  static QueryMapOptions ForMap(const FrontEndOptions& map_front_end, double point_spacing_m);
   std::string Validate() const;
 };
 

@@ -279,13 +279,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wsdf-offline: %s: %s\n", option, error.c_str());
     return false;
   };
-  std::shared_ptr<const wsdf::Vocabulary> description_vocabulary, proposal_vocabulary;
+  std::shared_ptr<const wsdf::Vocabulary> description_vocabulary, proposal_vocabulary, benchmark_vocabulary;
   if (!load_vocabulary(state_vocabulary, "--state-vocabulary", &description_vocabulary) ||
-      !load_vocabulary(loop_closure_vocabulary, "--loop-closure-vocabulary", &proposal_vocabulary))
+      !load_vocabulary(loop_closure_vocabulary, "--loop-closure-vocabulary", &proposal_vocabulary) ||
+      !load_vocabulary(relocalise_benchmark, "--relocalise-benchmark", &benchmark_vocabulary))
     return 2;
   if (benchmark) {
-    return wsdf::RunRelocaliseBenchmarkCommand(log, slam_options, relocalise_benchmark, brute_force_every,
-                                               max_scans, trajectory_path, summary_json, &outputs);
+    return wsdf::RunRelocaliseBenchmarkCommand(log, slam_options, benchmark_vocabulary, relocalise_benchmark,
+                                               brute_force_every, max_scans, trajectory_path, summary_json,
+                                               &outputs);
   }
   if (localise.enabled()) {
     return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,

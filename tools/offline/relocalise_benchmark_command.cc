@@ -9,22 +9,16 @@
 
 #include "core/common/stamped_pose2d.h"
 #include "daemon/files/tum_trajectory_file.h"
-#include "daemon/files/vocabulary_file.h"
 #include "tools/reloc_bench/relocalisation_benchmark.h"
 #include "tools/reloc_bench/relocalisation_benchmark_report.h"
 
 namespace wsdf {
 
 int RunRelocaliseBenchmarkCommand(const carmen::CarmenLog& log, const SlamSystemOptions& options,
+                                  const std::shared_ptr<const Vocabulary>& vocabulary,
                                   const std::string& vocabulary_path, std::size_t brute_force_every,
                                   std::size_t max_scans, const std::string& trajectory_path,
                                   const std::string& summary_json, OutputSet* outputs) {
-  std::string error;
-  const std::shared_ptr<const Vocabulary> vocabulary = LoadVocabularyFile(vocabulary_path, &error);
-  if (!vocabulary) {
-    std::fprintf(stderr, "wsdf-offline: --relocalise-benchmark: %s\n", error.c_str());
-    return 2;
-  }
   const auto start = std::chrono::steady_clock::now();
   const ReferenceRun run = BuildReferenceRun(log, options, /*slam=*/true, max_scans);
   const double reference_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -33,9 +27,7 @@ int RunRelocaliseBenchmarkCommand(const carmen::CarmenLog& log, const SlamSystem
   request.bench.query_every = 2;
   request.bench.brute_force_every = brute_force_every;
   request.bench.T_base_sensor = options.front_end.T_base_sensor;
-  request.query.front_end = options.front_end;
-  request.query.grid = SubmapOptions{}.grid;
-  request.query.point_spacing_m = 0.25;
+  request.query = QueryMapOptions::ForMap(SlamSystem::WithSubmaps(options), 0.25);  // the map's submaps' grid
   const RelocBenchReport report = RunRelocBench(log, run, vocabulary, request);
   nlohmann::json summary = report.summary;
   summary["vocabulary"] = vocabulary_path;
@@ -44,6 +36,7 @@ int RunRelocaliseBenchmarkCommand(const carmen::CarmenLog& log, const SlamSystem
   for (std::size_t i = 0; i < run.T_global_base.size(); ++i)
     if (run.has_pose[i] != 0) reference.push_back({log.scans[i].ipc_timestamp_s, run.T_global_base[i]});
   const std::string text = summary.dump(2) + "\n";
+  std::string error;
   if (!outputs->Stage(trajectory_path, FormatTumTrajectory(reference), &error) ||
       (!summary_json.empty() && !outputs->Stage(summary_json, text, &error)) || !outputs->Commit(&error)) {
     std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());

@@ -1,8 +1,10 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
+#include "core/relocalisation/vocabulary.h"
 #include "core/slam/slam_system.h"
 #include "daemon/files/output_set.h"
 #include "drivers/carmen/carmen_log_reader.h"
@@ -16,8 +18,10 @@ namespace wsdf {
 /// over every submap on every `brute_force_every`-th query (the figures: 3). Prints the JSON summary (and
 /// stages it at `summary_json`), and stages the reference trajectory (the full --slam run's poses) at
 /// `trajectory_path`. wsdf-reloc-bench runs the same benchmark with every setting exposed (other buildings'
-/// logs, a saved state as the map, per-query output). Returns the exit code.
+/// logs, a saved state as the map, per-query output). `vocabulary` is the file
+/// `vocabulary_path` names (as the summary does). Returns the exit code.
 int RunRelocaliseBenchmarkCommand(const carmen::CarmenLog& log, const SlamSystemOptions& options,
+                                  const std::shared_ptr<const Vocabulary>& vocabulary,
                                   const std::string& vocabulary_path, std::size_t brute_force_every,
                                   std::size_t max_scans, const std::string& trajectory_path,
                                   const std::string& summary_json, OutputSet* outputs);

@@ -3,14 +3,10 @@
 // lies near the first half's trajectory with no prior (bag of words + full-window branch and bound), compares
 // with the run's own pose, and in the same run brute-forces branch and bound over every submap on a subset;
 // queries from other logs count false relocalisations. Prints a JSON summary.
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -145,9 +141,7 @@ int main(int argc, char** argv) {
   request.other_every = other_every;
   request.relocaliser = reloc;
   request.bench = bench;
-  request.query.front_end = slam_options.front_end;
-  request.query.grid = wsdf::SubmapOptions{}.grid;
-  request.query.point_spacing_m = point_spacing_m;
+  request.query = wsdf::QueryMapOptions::ForMap(slam_options.front_end, point_spacing_m);
   std::cerr << "map: from scans < " << run.first_half_end << " in " << map_s << " s\n";
   const wsdf::RelocBenchReport report = wsdf::RunRelocBench(log, run, vocabulary, request);
   nlohmann::json summary = report.summary;
