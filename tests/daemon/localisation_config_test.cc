@@ -94,6 +94,12 @@ TEST(LocalisationConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
               ElementsAre(HasSubstr("localisation: ")));
   EXPECT_THAT(read("appearance: {accept_score: 0}"),
               ElementsAre("localisation.appearance: relocaliser: accept_score must be in (0, 1]"));
+  EXPECT_THAT(read("appearance: {corroboration_min_score: 1.5}"),
+              ElementsAre("localisation.appearance: relocaliser: corroboration_min_score must be in [0, 1]"));
+  EXPECT_THAT(read("appearance: {min_query_features: -1}"),
+              ElementsAre("localisation.appearance: relocaliser: min_query_features must be >= 0"));
+  EXPECT_THAT(read("appearance: {min_query_features: many}"),
+              ElementsAre(HasSubstr("localisation.appearance.min_query_features")));
 }
 
 }  // namespace
