@@ -76,6 +76,7 @@ slam:                          # wsdf-offline --slam and wsdf-slamd (core/slam; 
   pose_graph:                  # constraint standard deviations (information = 1/σ²)
     intra_submap_sigma_m: 0.03      # scan -> submap, from the front-end's match
     intra_submap_sigma_deg: 0.401
+    intra_submap_max_anisotropy: 3.0  # σ along the match's weak direction, up to this × the above (1: isotropic; §9.14)
     loop_closure_sigma_m: 0.01      # scan -> finished submap, from branch and bound + refinement
     loop_closure_sigma_deg: 0.172
     loop_closure_loss: huber        # robust loss on loop closures: huber or cauchy ...

@@ -50,6 +50,7 @@ std::vector<std::string> ReadSlamOptions(const YAML::Node& slam, SlamSystemOptio
   YamlFields graph = fields.Child("pose_graph");
   graph.Read("intra_submap_sigma_m", &b.intra_submap_sigma_m);
   graph.ReadDegrees("intra_submap_sigma_deg", &b.intra_submap_sigma_rad);
+  graph.Read("intra_submap_max_anisotropy", &b.intra_submap_max_anisotropy);
   graph.Read("loop_closure_sigma_m", &b.loop_closure_sigma_m);
   graph.ReadDegrees("loop_closure_sigma_deg", &b.loop_closure_sigma_rad);
   std::string loss = b.loop_closure_loss == LoopClosureLoss::kHuber ? "huber" : "cauchy";

@@ -6,6 +6,9 @@
 #include <limits>
 #include <utility>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
 #include "core/back_end/pose_graph_2d.h"
 #include "core/matching/probability_grid.h"
 #include "core/matching/scan_to_map_matcher.h"
@@ -32,6 +35,7 @@ std::string SlamBackEndOptions::Validate() const {
                              loop_closure_sigma_rad, odometry_sigma_m, odometry_sigma_rad}) {
     if (!(sigma > 0.0)) return "constraint sigmas must be > 0";
   }
+  if (!(intra_submap_max_anisotropy >= 1.0)) return "intra_submap_max_anisotropy must be >= 1";
   if (!(odometry_sigma_per_m >= 0.0) || !(odometry_sigma_rad_per_m >= 0.0))
     return "odometry sigmas per metre must be >= 0";
   return {};
@@ -47,6 +51,29 @@ PoseGraphOptions ToPoseGraphOptions(const SlamBackEndOptions& options) {
   graph.max_solver_time_in_seconds = options.max_optimizer_time_s;
   graph.num_threads = 1;
   return graph;
+}
+
+/// √information of a scan-to-submap constraint (σ_m, σ_rad) whose error is in the submap's frame, rotated by
+/// `yaw_rad` from the local frame of `covariance_local`: σ_m along the covariance's best-constrained
+/// direction, up to `max_anisotropy` × σ_m across it (SlamBackEndOptions::intra_submap_max_anisotropy).
+Eigen::Matrix3d ShapedSqrtInformation(double sigma_m, double sigma_rad, double max_anisotropy,
+                                      const std::optional<Eigen::Matrix2d>& covariance_local,
+                                      double yaw_rad) {
+  Eigen::Matrix3d sqrt_information = SqrtInformationFromSigmas(sigma_m, sigma_m, sigma_rad);
+  if (!(max_anisotropy > 1.0) || !covariance_local.has_value()) return sqrt_information;
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw_rad).toRotationMatrix();
+  const Eigen::Matrix2d covariance = R.transpose() * *covariance_local * R;
+  if (!covariance.allFinite()) return sqrt_information;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
+  if (eigen.info() != Eigen::Success) return sqrt_information;
+  const double lambda_min = eigen.eigenvalues()(0), lambda_max = eigen.eigenvalues()(1);
+  if (!(lambda_min > 0.0)) return sqrt_information;
+  const double ratio = std::min(std::sqrt(lambda_max / lambda_min), max_anisotropy);
+  // Rows: the eigenvectors (the error's components along them), each divided by its σ.
+  const Eigen::Vector2d well = eigen.eigenvectors().col(0), weak = eigen.eigenvectors().col(1);
+  sqrt_information.row(0).head<2>() = well.transpose() / sigma_m;
+  sqrt_information.row(1).head<2>() = weak.transpose() / (sigma_m * ratio);
+  return sqrt_information;
 }
 
 ScanNodeId ScanNode(int value) { return ScanNodeId{value}; }
@@ -134,6 +161,10 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
   added.coarse_points_sensor =
       AdaptiveVoxelFilter(options_.loop_closure_voxel_filter).Filter(added.points_sensor);
   const std::size_t index = nodes_.size();
+  // Shaped only where an odometry constraint can hold the direction the match sees least; without odometry
+  // a weaker constraint would only lose information (CSAIL without odometry: all 0.0422 → 0.0437 m).
+  const std::optional<Eigen::Matrix2d> shape =
+      added.has_odometry ? node.match_translation_covariance : std::optional<Eigen::Matrix2d>();
   for (const std::shared_ptr<const Submap>& submap : node.submaps) {
     const SubmapId submap_id = SubmapNode(EnsureSubmapNode(submap));
     submap_last_node_[static_cast<std::size_t>(submap->id())] = index;
@@ -141,8 +172,8 @@ void SlamBackEnd::AddToGraph(SlamNode node) {
     graph_->AddSubmapConstraint(
         ConstraintKind::kIntraSubmap, submap_id, ScanNode(added.id),
         submap->T_local_submap().inverse() * node.T_local_base,
-        SqrtInformationFromSigmas(options_.intra_submap_sigma_m, options_.intra_submap_sigma_m,
-                                  options_.intra_submap_sigma_rad));
+        ShapedSqrtInformation(options_.intra_submap_sigma_m, options_.intra_submap_sigma_rad,
+                              options_.intra_submap_max_anisotropy, shape, submap->T_local_submap().yaw()));
   }
   if (!nodes_.empty() && nodes_.back().has_odometry && added.has_odometry) {
     const Pose2D delta = nodes_.back().T_odom_base.inverse() * added.T_odom_base;

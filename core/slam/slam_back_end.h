@@ -91,6 +91,14 @@ struct SlamBackEndOptions {
   /// chains of intra-submap constraints held a drifted loop open (docs/BENCHMARKS.md §9.2).
   double intra_submap_sigma_m = 0.03;
   double intra_submap_sigma_rad = 0.007;
+  /// The scan-to-submap constraint's translation takes the shape of the front-end's match covariance
+  /// (SlamNode::match_translation_covariance): σ = intra_submap_sigma_m along the best-constrained
+  /// direction and σ·√(λ_max/λ_min), at most this many times σ, along the direction the match sees least
+  /// (a corridor's axis), so that odometry and loop closures can move the graph where the geometry cannot.
+  /// Only for scans with odometry. 1: isotropic. 3: over the 60 drifting logs ATE summed 9.79 → 9.05 m,
+  /// aces@Q 1.27 → 0.66 m, no log worse by more than 8 mm; CSAIL long relations 0.0456 → 0.0444 m
+  /// (docs/BENCHMARKS.md §9.14).
+  double intra_submap_max_anisotropy = 3.0;
   double loop_closure_sigma_m = 0.01;
   double loop_closure_sigma_rad = 0.003;
   /// Odometry between consecutive nodes: a floor plus a part per metre travelled, so that a log whose
@@ -108,6 +116,8 @@ struct SlamNode {
   SensorTime stamp{};                 ///< The scan's stamp.
   Pose2D T_local_base;                ///< The front-end's estimate in its local frame.
   std::optional<Pose2D> T_odom_base;  ///< Odometry at the scan, if any.
+  /// The front-end match's covariance of the translation, in its local frame (x, y), when it matched.
+  std::optional<Eigen::Matrix2d> match_translation_covariance;
   Pose2D T_base_sensor;
   std::vector<Eigen::Vector2d> points_sensor;  ///< The filtered scan, for loop-closure matching.
   /// The filtered scan's measured ranges (one per point), as the front-end inserted them: what a copy of

@@ -51,6 +51,9 @@ SlamNode SlamSystem::MakeNode(const LaserScan& scan, const std::optional<Pose2D>
   node.stamp = scan.stamp;
   node.T_local_base = result.T_map_base;
   node.T_odom_base = T_odom_base;
+  if (result.matched && result.match.usable()) {
+    node.match_translation_covariance = result.match.covariance.topLeftCorner<2, 2>();
+  }
   node.T_base_sensor = front_end_options.T_base_sensor;
   FilteredScan filtered = FilterScan(scan, front_end_options.scan_filter);
   node.points_sensor = std::move(filtered.points_sensor);

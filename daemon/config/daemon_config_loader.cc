@@ -324,6 +324,7 @@ std::string DescribeDaemonConfig(const DaemonConfig& c) {
       << ", submap_max_path_length_m: " << c.slam.default_submap_max_path_length_m
       << ", min_scans_per_submap: " << c.slam.default_min_scans_per_submap
       << ", pose_graph: {intra_submap_sigma_m: " << b.intra_submap_sigma_m
+      << ", intra_submap_max_anisotropy: " << b.intra_submap_max_anisotropy
       << ", loop_closure_sigma_m: " << b.loop_closure_sigma_m
       << ", loop_closure_loss_scale: " << b.loop_closure_loss_scale
       << ", odometry_sigma_m: " << b.odometry_sigma_m << ", odometry_sigma_per_m: " << b.odometry_sigma_per_m

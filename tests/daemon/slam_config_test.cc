@@ -42,6 +42,7 @@ TEST(SlamConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_EQ(options.default_min_scans_per_submap, d.default_min_scans_per_submap);
   EXPECT_DOUBLE_EQ(b.intra_submap_sigma_m, d.back_end.intra_submap_sigma_m);
   EXPECT_NEAR(b.intra_submap_sigma_rad, d.back_end.intra_submap_sigma_rad, kDegTolerance);
+  EXPECT_DOUBLE_EQ(b.intra_submap_max_anisotropy, d.back_end.intra_submap_max_anisotropy);
   EXPECT_DOUBLE_EQ(b.loop_closure_sigma_m, d.back_end.loop_closure_sigma_m);
   EXPECT_NEAR(b.loop_closure_sigma_rad, d.back_end.loop_closure_sigma_rad, kDegTolerance);
   EXPECT_DOUBLE_EQ(b.loop_closure_loss_scale, d.back_end.loop_closure_loss_scale);
@@ -137,6 +138,10 @@ TEST(SlamConfig, RejectsUnknownKeysBadValuesAndInvalidOptions) {
       ElementsAre("slam: tracked_loop_closure_path_m, tracked_window_m and tracked_window_yaw_rad must be "
                   ">= 0"));
   EXPECT_THAT(read("pose_graph: {odometry_sigma_m: 0}"), ElementsAre("slam: constraint sigmas must be > 0"));
+  EXPECT_THAT(read("pose_graph: {intra_submap_max_anisotropy: 0.5}"),
+              ElementsAre("slam: intra_submap_max_anisotropy must be >= 1"));
+  EXPECT_THAT(read("pose_graph: {intra_submap_max_anisotropy: wide}"),
+              ElementsAre(HasSubstr("slam.pose_graph.intra_submap_max_anisotropy")));
   EXPECT_THAT(read("loop_closure: {branch_and_bound: {min_score: 2}}"),
               ElementsAre("slam: branch_and_bound min_score must be in [0, 1]"));
 }
