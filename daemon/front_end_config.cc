@@ -88,6 +88,20 @@ std::vector<std::string> ReadFrontEndOptions(const YAML::Node& front_end, FrontE
   fields.ReadDegrees("rotation_hypotheses_deg", &options->rotation_hypotheses_rad);
   fields.Read("rotation_hypotheses_min_motion_m", &options->rotation_hypotheses_min_motion_m);
   fields.ReadDegrees("rotation_hypotheses_min_motion_deg", &options->rotation_hypotheses_min_motion_rad);
+  YamlFields calibration = fields.Child("odometry_calibration");
+  calibration.Read("enabled", &options->odometry_calibration.enabled);
+  calibration.Read("min_distance_m", &options->odometry_calibration.min_distance_m);
+  calibration.Read("min_step_m", &options->odometry_calibration.min_step_m);
+  calibration.Read("max_translation_residual_m", &options->odometry_calibration.max_translation_residual_m);
+  calibration.ReadDegrees("max_rotation_residual_deg",
+                          &options->odometry_calibration.max_rotation_residual_rad);
+  calibration.Read("max_along_track_sigma_ratio", &options->odometry_calibration.max_along_track_sigma_ratio);
+  calibration.Read("max_scale_correction", &options->odometry_calibration.max_scale_correction);
+  calibration.ReadDegrees("max_heading_bias_deg_per_m",
+                          &options->odometry_calibration.max_heading_bias_rad_per_m);
+  calibration.Read("max_rotation_scale_correction",
+                   &options->odometry_calibration.max_rotation_scale_correction);
+  calibration.Finish();
   YamlFields wide = fields.Child("wide_search");
   wide.Read("min_motion_m", &options->wide_search.min_motion_m);
   wide.Read("min_score", &options->wide_search.min_score);

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include <Eigen/Geometry>
+
 #include "core/matching/match_prior.h"
 
 namespace wsdf {
@@ -51,6 +53,7 @@ std::string FrontEndOptions::Validate() const {
   }
   if (const std::string error = submaps.Validate(); !error.empty()) return error;
   if (const std::string error = wide_search.Validate(); !error.empty()) return error;
+  if (const std::string error = odometry_calibration.Validate(); !error.empty()) return error;
   if (!(max_correction_m > 0.0) || !(max_correction_rad > 0.0)) return "max_correction_m/rad must be > 0";
   if (!(no_motion_max_odometry_step_m >= 0.0)) return "no_motion_max_odometry_step_m must be >= 0";
   if (!(match_prior_translation_weight >= 0.0) || !(match_prior_rotation_weight >= 0.0))
@@ -74,7 +77,9 @@ double FrontEndOptions::MatchPriorRotationWeight(double odometry_step_m) const {
 }
 
 FrontEnd::FrontEnd(const FrontEndOptions& options)
-    : options_(options), motion_filter_(options.motion_filter) {
+    : options_(options),
+      motion_filter_(options.motion_filter),
+      odometry_calibrator_(options.odometry_calibration) {
   assert(options.Validate().empty());
   if (options.submaps.enabled()) {
     active_submaps_.emplace(options.submaps, [options] { return MakeMatcher(options); });
@@ -113,7 +118,7 @@ std::optional<Pose2D> FrontEnd::ConstantVelocityPrediction(SensorTime stamp) con
 std::optional<Pose2D> FrontEnd::OdometryStep(const std::optional<Pose2D>& T_odom_base) const {
   if (!options_.use_odometry || !T_odom_base.has_value() || !last_T_odom_base_.has_value())
     return std::nullopt;
-  return last_T_odom_base_->inverse() * *T_odom_base;
+  return odometry_calibrator_.Correct(last_T_odom_base_->inverse() * *T_odom_base);
 }
 
 std::vector<FrontEnd::Prediction> FrontEnd::Predictions(SensorTime stamp,
@@ -296,6 +301,17 @@ std::optional<FrontEndResult> FrontEnd::AddScan(const LaserScan& scan,
     Insert(filtered, result.T_map_base, &result);
     result.inserted = true;
     ++stats_.inserted;
+  }
+  if (options_.odometry_calibration.enabled && result.matched && options_.use_odometry &&
+      T_odom_base.has_value() && last_T_odom_base_.has_value() && last_stamp_.has_value()) {
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(last_T_map_base_.yaw()).toRotationMatrix();
+    odometry_calibrator_.Observe(last_T_odom_base_->inverse() * *T_odom_base,
+                                 last_T_map_base_.inverse() * result.T_map_base,
+                                 R.transpose() * result.match.covariance.topLeftCorner<2, 2>() * R);
+    stats_.odometry_calibration_applied = odometry_calibrator_.applied();
+    stats_.odometry_scale = odometry_calibrator_.scale();
+    stats_.odometry_heading_bias_rad_per_m = odometry_calibrator_.heading_bias_rad_per_m();
+    stats_.odometry_rotation_scale_error = odometry_calibrator_.rotation_scale_error();
   }
   previous_stamp_ = last_stamp_;
   previous_T_map_base_ = last_T_map_base_;

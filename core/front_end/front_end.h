@@ -12,6 +12,7 @@
 #include "core/common/pose2d.h"
 #include "core/common/sensor_time.h"
 #include "core/front_end/motion_filter.h"
+#include "core/front_end/odometry_calibrator.h"
 #include "core/front_end/scan_filter.h"
 #include "core/front_end/wide_search.h"
 #include "core/matching/hector_gn_matcher.h"
@@ -91,6 +92,8 @@ struct FrontEndOptions {
   /// After a long step, a branch-and-bound search around the odometry prediction when the match does not
   /// fit the submap (WideSearchOptions; on from 1 m steps, docs/BENCHMARKS.md §9.12).
   WideSearchOptions wide_search;
+  /// Learn the odometry's scale and heading bias from the matches and correct its steps with them.
+  OdometryCalibrationOptions odometry_calibration;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;
   double max_correction_rad = 0.6;
@@ -139,7 +142,12 @@ struct FrontEndStats {
   std::size_t long_steps_lost = 0;              ///< ... whose pose did not fit the submap ...
   std::size_t long_steps_recovered = 0;         ///< ... and got the wide search's pose instead.
   std::size_t out_of_order = 0;                 ///< Scans older than the previous one, dropped.
-  ScanFilterStats filter;                       ///< Sums over all scans.
+  /// FrontEndOptions::odometry_calibration: the estimate in use (1 and 0 until it is applied).
+  bool odometry_calibration_applied = false;
+  double odometry_scale = 1.0;
+  double odometry_heading_bias_rad_per_m = 0.0;
+  double odometry_rotation_scale_error = 0.0;  ///< c: a turn θ of the odometry is (1 − c)·θ.
+  ScanFilterStats filter;                      ///< Sums over all scans.
 };
 
 /// The real-time front-end (the facade the daemon and the tools call): filters each scan, predicts its pose
@@ -160,6 +168,7 @@ class FrontEnd {
   /// Bytes of the map pyramid (both active submaps when submaps are on).
   std::size_t MemoryBytes() const;
   const FrontEndOptions& options() const { return options_; }
+  const OdometryCalibrator& odometry_calibrator() const { return odometry_calibrator_; }
 
   /// An empty map of the kind and options `options` match against (each of its submaps has one).
   static std::unique_ptr<ScanToMapMatcher> MakeMatcher(const FrontEndOptions& options);
@@ -194,6 +203,7 @@ class FrontEnd {
   std::unique_ptr<ScanToMapMatcher> matcher_;    // front-end-only mode
   std::optional<ActiveSubmaps> active_submaps_;  // submaps mode
   MotionFilter motion_filter_;
+  OdometryCalibrator odometry_calibrator_;
   FrontEndStats stats_;
   // State of the previous scans, for the prediction.
   std::optional<SensorTime> last_stamp_;

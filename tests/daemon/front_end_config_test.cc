@@ -50,6 +50,39 @@ TEST(FrontEndConfig, ShippedConfigParsesAndEqualsTheBuiltInDefaults) {
   EXPECT_DOUBLE_EQ(options.wide_search.window_per_m, defaults.wide_search.window_per_m);
   EXPECT_DOUBLE_EQ(options.wide_search.max_window_m, defaults.wide_search.max_window_m);
   EXPECT_NEAR(options.wide_search.window_rad, defaults.wide_search.window_rad, 1e-9);
+  const OdometryCalibrationOptions& c = options.odometry_calibration;
+  const OdometryCalibrationOptions& dc = defaults.odometry_calibration;
+  EXPECT_EQ(c.enabled, dc.enabled);
+  EXPECT_DOUBLE_EQ(c.min_distance_m, dc.min_distance_m);
+  EXPECT_DOUBLE_EQ(c.min_step_m, dc.min_step_m);
+  EXPECT_DOUBLE_EQ(c.max_translation_residual_m, dc.max_translation_residual_m);
+  EXPECT_NEAR(c.max_rotation_residual_rad, dc.max_rotation_residual_rad, 1e-9);
+  EXPECT_DOUBLE_EQ(c.max_along_track_sigma_ratio, dc.max_along_track_sigma_ratio);
+  EXPECT_DOUBLE_EQ(c.max_scale_correction, dc.max_scale_correction);
+  EXPECT_NEAR(c.max_heading_bias_rad_per_m, dc.max_heading_bias_rad_per_m, 1e-9);
+  EXPECT_DOUBLE_EQ(c.max_rotation_scale_correction, dc.max_rotation_scale_correction);
+}
+
+TEST(FrontEndConfig, ReadsTheOdometryCalibrationAndRefusesBadValuesByName) {
+  FrontEndOptions options;
+  ASSERT_THAT(
+      ReadFrontEndOptions(
+          YAML::Load(
+              "odometry_calibration: {enabled: true, min_distance_m: 5, max_heading_bias_deg_per_m: 4}"),
+          &options),
+      IsEmpty());
+  EXPECT_TRUE(options.odometry_calibration.enabled);
+  EXPECT_DOUBLE_EQ(options.odometry_calibration.min_distance_m, 5.0);
+  EXPECT_NEAR(options.odometry_calibration.max_heading_bias_rad_per_m, 4.0 * 3.14159265358979 / 180.0, 1e-9);
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("odometry_calibration: {max_scale_correction: 1.5}"), &options),
+              ElementsAre("front_end: odometry_calibration: max_scale_correction must be in [0, 1)"));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("odometry_calibration: {enabled: sometimes}"), &options),
+              ElementsAre(::testing::HasSubstr("front_end.odometry_calibration.enabled")));
+  options = FrontEndOptions{};
+  EXPECT_THAT(ReadFrontEndOptions(YAML::Load("odometry_calibration: {scale: 1.02}"), &options),
+              ElementsAre("front_end.odometry_calibration.scale: unknown key"));
 }
 
 TEST(FrontEndConfig, ReadsRotationHypothesesInDegreesAndAnEmptyListTurnsThemOff) {

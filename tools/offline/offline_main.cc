@@ -49,6 +49,11 @@ nlohmann::json SummaryJson(const wsdf::OfflineRunReport& r, const std::string& f
       {"inserted", r.front_end.inserted},
       {"matches_rejected", r.front_end.matches_rejected},
       {"out_of_order", r.front_end.out_of_order},
+      {"odometry_calibration",
+       {{"applied", r.front_end.odometry_calibration_applied},
+        {"scale", r.front_end.odometry_scale},
+        {"heading_bias_deg_per_m", r.front_end.odometry_heading_bias_rad_per_m * 180.0 / std::numbers::pi},
+        {"rotation_scale", 1.0 - r.front_end.odometry_rotation_scale_error}}},
       {"long_steps",
        {{"checked", r.front_end.long_steps_checked},
         {"lost", r.front_end.long_steps_lost},
@@ -86,6 +91,13 @@ void PrintSummary(const wsdf::OfflineRunReport& r, const std::string& frontend, 
       "too long %zu)\n",
       f.kept, f.beams, f.non_finite, f.negative, f.too_short, f.no_return, f.too_long);
   std::printf("data duration     %.3f s\n", r.data_duration_s);
+  if (r.front_end.odometry_calibration_applied) {
+    std::printf(
+        "odometry          scale %.4f, heading bias %+.3f deg/m, turns scaled by %.4f (learnt by the "
+        "front-end)\n",
+        r.front_end.odometry_scale, r.front_end.odometry_heading_bias_rad_per_m * 180.0 / std::numbers::pi,
+        1.0 - r.front_end.odometry_rotation_scale_error);
+  }
   std::printf("front-end wall    %.3f s  (real-time factor %.1fx)\n", r.front_end_wall_s,
               r.real_time_factor());
   std::printf("latency per scan  p50 %.3f ms, p99 %.3f ms, max %.3f ms\n", r.latency_p50_ms, r.latency_p99_ms,

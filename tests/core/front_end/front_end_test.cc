@@ -1,8 +1,10 @@
 #include "core/front_end/front_end.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -79,6 +81,47 @@ INSTANTIATE_TEST_SUITE_P(BothFrontEnds, FrontEndDrive,
                          [](const ::testing::TestParamInfo<FrontEndKind>& param_info) {
                            return param_info.param == FrontEndKind::kWsdfLm ? "WsdfLm" : "HectorGn";
                          });
+
+TEST(FrontEnd, LearnsTheOdometrysScaleAndHeadingBiasWhileDriving) {
+  // Odometry that reports 4 % too much distance and turns 3°/m too far; one lap of a 5.5 m × 5 m rectangle
+  // with rounded corners round the room's pillar (straight steps and turns, so that a bias per metre and a
+  // rotation scale error can be told apart).
+  const auto world = testing::SyntheticWorld::Room();
+  FrontEndOptions options;
+  options.odometry_calibration.enabled = true;
+  FrontEnd front_end(options);
+  const double bias_rad_per_m = 3.0 * std::numbers::pi / 180.0;
+  std::vector<Pose2D> steps;
+  for (const std::size_t straight : {50u, 45u, 50u, 45u}) {
+    steps.insert(steps.end(), straight, Pose2D(0.1, 0.0, 0.0));
+    // A quarter turn of radius 0.5 m in 8 steps.
+    const double turn_rad = std::numbers::pi / 16.0;
+    steps.insert(
+        steps.end(), 8,
+        Pose2D(Eigen::Vector2d(0.5 * std::sin(turn_rad), 0.5 * (1.0 - std::cos(turn_rad))), turn_rad));
+  }
+  const Pose2D start(0.0, -2.0, 0.0);
+  Pose2D truth = start, odometry;
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    LaserScan scan = world.Scan(truth, 360);
+    scan.stamp = SensorTimeFromSeconds(100.0 + 0.2 * static_cast<double>(i));
+    const auto result = front_end.AddScan(scan, odometry);
+    ASSERT_TRUE(result.has_value());
+    worst_m = std::max(worst_m,
+                       (result->T_map_base.translation() - (start.inverse() * truth).translation()).norm());
+    truth = truth * steps[i];
+    const double distance_m = 1.04 * steps[i].translation().norm();
+    odometry = odometry * Pose2D(1.04 * steps[i].translation(), steps[i].yaw() + bias_rad_per_m * distance_m);
+  }
+  const FrontEndStats& stats = front_end.stats();
+  ASSERT_TRUE(stats.odometry_calibration_applied);
+  EXPECT_NEAR(stats.odometry_scale, 1.0 / 1.04, 0.01);
+  EXPECT_NEAR(stats.odometry_heading_bias_rad_per_m, bias_rad_per_m, 0.5 * std::numbers::pi / 180.0);
+  EXPECT_NEAR(stats.odometry_rotation_scale_error, 0.0, 0.03);
+  EXPECT_EQ(front_end.odometry_calibrator().scale(), stats.odometry_scale);
+  EXPECT_LT(worst_m, 0.03);
+}
 
 TEST(FrontEnd, DropsOutOfOrderScansAndCountsThem) {
   const auto world = testing::SyntheticWorld::Room();
