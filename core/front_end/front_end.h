@@ -92,7 +92,8 @@ struct FrontEndOptions {
   /// After a long step, a branch-and-bound search around the odometry prediction when the match does not
   /// fit the submap (WideSearchOptions; on from 1 m steps, docs/BENCHMARKS.md §9.12).
   WideSearchOptions wide_search;
-  /// Learn the odometry's scale and heading bias from the matches and correct its steps with them.
+  /// Learn the odometry's scale and heading bias from the matches and correct its steps with them (off by
+  /// default, docs/BENCHMARKS.md §9.15).
   OdometryCalibrationOptions odometry_calibration;
   /// A match that moves the pose further than this from the prediction is rejected, metres / radians.
   double max_correction_m = 1.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Eigenvalues>
 
@@ -48,8 +49,8 @@ void OdometryCalibrator::Observe(const Pose2D& raw_step, const Pose2D& matched_s
   if (!(residual.translation().norm() <= options_.max_translation_residual_m) ||
       !(std::abs(residual.yaw()) <= options_.max_rotation_residual_rad))
     return;
-  // Heading: every step whose match fits. θ_odom − θ_match = b·d.
-  const double yaw_difference = std::remainder(raw_step.yaw() - matched_step.yaw(), 2.0 * M_PI);
+  // Heading: every step whose match fits. θ_odom − θ_match = b·d + c·θ_odom.
+  const double yaw_difference = std::remainder(raw_step.yaw() - matched_step.yaw(), 2.0 * std::numbers::pi);
   const double t = raw_step.yaw();
   sum_dd_ += d * d;
   sum_dt_ += d * t;

@@ -33,14 +33,14 @@ struct OdometryCalibrationOptions {
 
 /// Learns a wheel odometry's scale s, heading bias b (radians per metre driven) and rotation scale error c
 /// from the front-end's own matches, and corrects each odometry step to (s·x, s·y, θ − b·|t| − c·θ) once it
-/// has learnt enough. The scale
-/// error (tyre radius, load) and the heading bias (wheel base, unequal tyres) of wheel odometry are nearly
-/// constant; where the scan cannot see the motion (along a corridor) the match is held at the odometry by
-/// its prior, so an uncorrected scale or bias goes straight into the map. Least squares over every accepted
-/// step: (b, c) fit θ_odom − θ_match = b·d + c·θ_odom (a small ridge keeps c at 0 for a robot that does not
-/// turn), s = Σ(u·t_match)·d / Σd² with u the odometry step's direction and d its length. A rotation scale
-/// error (CSAIL's odometry under-reports turns) is not a bias per metre: fitted as one, it turns long
-/// straight steps. Pure computation, deterministic.
+/// has learnt enough. The scale error (tyre radius, load), the heading bias (unequal tyres) and the rotation
+/// scale (wheel base) of wheel odometry are nearly constant; where the scan cannot see the motion (along a
+/// corridor) the match is held at the odometry by its prior, so an uncorrected scale or bias goes straight
+/// into the map. Least squares over every accepted step: (b, c) fit θ_odom − θ_match = b·d + c·θ_odom (a
+/// small ridge keeps them at 0 until the steps tell them apart), s = Σ(u·t_match)·d / Σd² with u the odometry
+/// step's direction and d its length. A rotation scale error fitted as a bias per metre would turn long
+/// straight steps. Off by default: over the drifting logs it fixed some and broke others at single long
+/// steps (docs/BENCHMARKS.md §9.15). Pure computation, deterministic.
 class OdometryCalibrator {
  public:
   explicit OdometryCalibrator(const OdometryCalibrationOptions& options);

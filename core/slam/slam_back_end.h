@@ -95,8 +95,8 @@ struct SlamBackEndOptions {
   /// (SlamNode::match_translation_covariance): σ = intra_submap_sigma_m along the best-constrained
   /// direction and σ·√(λ_max/λ_min), at most this many times σ, along the direction the match sees least
   /// (a corridor's axis), so that odometry and loop closures can move the graph where the geometry cannot.
-  /// Only for scans with odometry. 1: isotropic. 3: over the 60 drifting logs ATE summed 9.79 → 9.05 m,
-  /// aces@Q 1.27 → 0.66 m, no log worse by more than 8 mm; CSAIL long relations 0.0456 → 0.0444 m
+  /// Only for scans with odometry. 1: isotropic. 3: over the 60 drifting logs ATE summed 9.79 → 9.04 m,
+  /// aces@Q 1.27 → 0.66 m, no log worse by more than 8 mm; CSAIL long relations 0.0456 → 0.0445 m
   /// (docs/BENCHMARKS.md §9.14).
   double intra_submap_max_anisotropy = 3.0;
   double loop_closure_sigma_m = 0.01;
