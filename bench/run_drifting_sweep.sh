@@ -2,7 +2,7 @@
 # --slam ATE on the corrected logs and their drifting variants (bench/drifting_variants.txt), two runs at a
 # time: the figures of docs/BENCHMARKS.md §9.9-9.12. Usage:
 #   bench/run_drifting_sweep.sh [OUT_DIR] [SET] [-- extra wsdf-offline args, e.g. --config C.yaml]
-# SET: "tuning" (the 33 logs: intel, aces and A-L of each, freiburg-079 with A-D, K, L), "held-out" (M-U of
+# SET: "tuning" (the 33 logs: intel, aces and A-L of each, freiburg-079 with A-D, K, L), "held-out" (M-Z of
 # all three) or "all" (default). Prints one "log ATE-RMSE-m" line per log and the sum / below 0.5 m / above 1 m.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -1,6 +1,6 @@
 wsdf_add_gtest(NAME offline_tests
   SOURCES offline_regression_test.cc offline_slam_regression_test.cc
-  LIBS wsdf_offline_runner wsdf_daemon_lib)
+  LIBS wsdf_offline_runner wsdf_daemon_lib wsdf_carmen_drift)
 add_test(NAME OfflineCli.GoodRunAndBadInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offline_cli_test.sh $<TARGET_FILE:wsdf-offline>
                  ${PROJECT_SOURCE_DIR}/tests/data)

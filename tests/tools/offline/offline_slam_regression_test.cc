@@ -1,17 +1,21 @@
 // End-to-end regression guard for `wsdf-offline --slam`: the whole system (submaps, branch-and-bound loop
 // closure, pose graph) on the first 600 scans of the real MIT CSAIL log, scored with the Freiburg relations
-// inside them; and determinism: two runs, one on a single thread and one with the back-end on its own
-// thread and its searches spread over three, give bit-identical trajectories.
+// inside them; determinism: two runs, one on a single thread and one with the back-end on its own thread
+// and its searches spread over three, give bit-identical trajectories; and the whole intel log with its
+// odometry made to drift (docs/BENCHMARKS.md §9.14, §9.16), scored by ATE against its corrected poses.
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/evaluation/ate_metric.h"
 #include "core/evaluation/relations_metric.h"
 #include "daemon/files/relations_file.h"
 #include "drivers/carmen/carmen_log_reader.h"
+#include "tools/carmen_drift/odometry_drift.h"
 #include "tools/offline/slam_offline_runner.h"
 
 namespace wsdf {
@@ -83,6 +87,46 @@ TEST(CsailSlamPrefix, FalseLoopClosureDoesNotBendTheMap) {
     worst_m = std::max(worst_m, (honest[i].translation() - fooled[i].translation()).norm());
   std::printf("false closure moved the nodes by at most %.4f m\n", worst_m);
   EXPECT_LT(worst_m, 0.05);
+}
+
+// intel@V of bench/drifting_variants.txt (scale −2.5 %, heading bias −3°/m, noise, 10 % of the scans
+// dropped), built in memory from the same drift as wsdf-carmen-drift's. Its ranges are not rounded to the
+// millimetre as in the tool's text log, and that is enough to turn the close call of §9.16 the other way:
+// this one ends at 0.164 m with σ_t 0.6 m or 0.5 m. The written log is checked by
+// OfflineCli.DriftingIntelVBelowHalfAMetre.
+TEST(DriftingIntelSlam, IntelVEndsBelowHalfAMetre) {
+  const carmen::CarmenLog corrected =
+      carmen::ReadCarmenLog(WSDF_TEST_DATA_DIR "/carmen-corrected/intel-corrected.log.gz");
+  OdometryDriftOptions drift;
+  drift.scale_error = -0.025;
+  drift.heading_bias_deg_per_m = -3.0;
+  drift.noise_m_per_m = 0.02;
+  drift.noise_deg_per_m = 0.5;
+  drift.drop_probability = 0.1;
+  drift.seed = 301;
+  std::vector<std::optional<Pose2D>> odometry;
+  for (const carmen::CarmenScan& scan : corrected.scans) odometry.push_back(scan.odometry_pose);
+  std::vector<bool> keep;
+  const std::vector<std::optional<Pose2D>> drifted = DriftOdometry(odometry, drift, &keep);
+  carmen::CarmenLog log;
+  std::vector<StampedPose2D> reference;
+  for (std::size_t i = 0; i < corrected.scans.size(); ++i) {
+    if (!keep[i] || !drifted[i].has_value()) continue;
+    log.scans.push_back(corrected.scans[i]);
+    log.scans.back().odometry_pose = drifted[i];
+    reference.push_back({corrected.scans[i].ipc_timestamp_s, corrected.scans[i].logged_pose});
+  }
+  ASSERT_GT(log.scans.size(), 800u);
+  SlamOfflineRunner runner(SlamSystemOptions{}, log.scans.size(), 1);
+  runner.Run(log, [](std::size_t, std::size_t, const FrontEndResult&) {});
+  const AteResult ate = ComputeAte(runner.trajectory(), TrajectoryIndex(reference), AteOptions{});
+  ASSERT_TRUE(ate.ok()) << ate.error;
+  std::printf("intel@V --slam: ATE %.4f m RMSE (max %.4f m) over %zu poses\n", ate.translation_m.rmse,
+              ate.translation_m.max, ate.matched);
+  EXPECT_EQ(ate.matched, runner.trajectory().size());  // all but 3 out-of-order scans
+  EXPECT_GT(ate.matched, 800u);
+  // Measured 2026-12-25: 0.164 m (the prior's σ_t at 0.5 m and at 0.6 m).
+  EXPECT_LT(ate.translation_m.rmse, 0.5);
 }
 
 }  // namespace
