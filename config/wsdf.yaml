@@ -8,7 +8,7 @@ front_end:
   alternative_min_difference_m: 0.05  # ... when they differ from the odometry guess by more than this
   alternative_min_difference_deg: 2.0
   no_motion_max_odometry_step_m: 1.0  # ... but no no-motion guess once odometry moved this far (0: always)
-  odometry_prior_sigma_m: 0.6  # choose between the predictions' matches by cost + a prior around odometry (0: cost only)
+  odometry_prior_sigma_m: 0.5  # choose between the predictions' matches by cost + a prior around odometry (0: cost only)
   odometry_prior_sigma_deg: 5.73
   match_prior_translation_weight: 0.01  # odometry as a prior inside each match, per scan point and m² (0: off) ...
   match_prior_rotation_weight: 0.05     # ... and per rad²: a corridor's axis is held at the odometry

@@ -56,8 +56,11 @@ struct FrontEndOptions {
   /// odometry prediction: score = cost / σ² + ½·(|Δt|²/σ_t² + Δθ²/σ_θ²), σ² the best match's residual
   /// variance, σ_t/σ_θ these standard deviations of the odometry increment. Flat or repetitive corridors
   /// otherwise let the no-motion prediction win on cost alone. 0 disables the prior (the lowest cost wins).
-  /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged).
-  double odometry_prior_sigma_m = 0.6;
+  /// Defaults measured in docs/BENCHMARKS.md (aces 0.98 → 0.20 m ATE, CSAIL unchanged). σ_t 0.6 → 0.5 m
+  /// (§9.16): a scan entering unvisited ground on intel@V chose a match 0.7 m and 10° from a 1 m odometry
+  /// step over one 0.04 m from it, by 0.3 in score; over the 69 drifting logs ATE summed 11.41 → 10.33 m, 67
+  /// → 68 below 0.5 m, CSAIL byte-identical. The margin is thin: 0.45 and 0.3 break other logs (§9.16).
+  double odometry_prior_sigma_m = 0.5;
   double odometry_prior_sigma_rad = 0.1;
   /// With odometry, the odometry prediction is also a prior inside every match (MatchPrior: weights per
   /// scan point, per m² and rad²), so that a match cannot slide far along a direction the scan does not see

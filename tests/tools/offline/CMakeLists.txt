@@ -12,3 +12,7 @@ target_compile_definitions(offline_pcap_input_tests PRIVATE WSDF_SOURCE_DIR="${P
 add_test(NAME OfflineCli.SaveLoadLocaliseAndBadStateFiles
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offline_state_cli_test.sh $<TARGET_FILE:wsdf-offline>
                  ${PROJECT_SOURCE_DIR}/tests/data)
+add_test(NAME OfflineCli.DriftingIntelVBelowHalfAMetre
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drifting_intel_cli_test.sh ${PROJECT_SOURCE_DIR}/bench
+                 ${PROJECT_SOURCE_DIR}/tests/data $<TARGET_FILE:wsdf-carmen-drift> $<TARGET_FILE:wsdf-carmen2tum>
+                 $<TARGET_FILE:wsdf-offline> $<TARGET_FILE:wsdf-eval>)
