@@ -90,9 +90,9 @@ TEST(CsailSlamPrefix, FalseLoopClosureDoesNotBendTheMap) {
 }
 
 // intel@V of bench/drifting_variants.txt (scale −2.5 %, heading bias −3°/m, noise, 10 % of the scans
-// dropped), built in memory from the same drift as wsdf-carmen-drift's. Its ranges are not rounded to the
-// millimetre as in the tool's text log, and that is enough to turn the close call of §9.16 the other way:
-// this one ends at 0.164 m with σ_t 0.6 m or 0.5 m. The written log is checked by
+// dropped), built in memory from the same drift as wsdf-carmen-drift's. It skips the tool's text log
+// (ranges, poses and stamps printed to a few decimals), and that is enough to turn the close call of §9.16
+// the other way: this one ends at 0.164 m with σ_t 0.6 m or 0.5 m. The written log is checked by
 // OfflineCli.DriftingIntelVBelowHalfAMetre.
 TEST(DriftingIntelSlam, IntelVEndsBelowHalfAMetre) {
   const carmen::CarmenLog corrected =
