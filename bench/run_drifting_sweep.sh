@@ -2,7 +2,7 @@
 # --slam ATE on the corrected logs and their drifting variants (bench/drifting_variants.txt), two runs at a
 # time: the figures of docs/BENCHMARKS.md §9.9-9.12. Usage:
 #   bench/run_drifting_sweep.sh [OUT_DIR] [SET] [-- extra wsdf-offline args, e.g. --config C.yaml]
-# SET: "tuning" (the 33 logs: intel, aces and A-L of each, freiburg-079 with A-D, K, L), "held-out" (M-Z of
+# SET: "tuning" (the 33 logs: intel, aces and A-L of each, freiburg-079 with A-D, K, L), "held-out" (M-Z and AA-AJ of
 # all three) or "all" (default). Prints one "log ATE-RMSE-m" line per log and the sum / below 0.5 m / above 1 m.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,7 +20,7 @@ for dataset in intel aces freiburg-079; do
   [[ $set_name != held-out ]] && jobs+=("$dataset $log")
   while read -r tag args; do
     [[ -z $tag || $tag == \#* ]] && continue
-    held=0; [[ $tag > L ]] && held=1
+    held=1; [[ $tag =~ ^[A-L]$ ]] && held=0
     [[ $set_name == tuning && $held == 1 ]] && continue
     [[ $set_name == held-out && $held == 0 ]] && continue
     [[ $held == 0 && $dataset == freiburg-079 && ! $tag =~ ^[ABCDKL]$ ]] && continue
