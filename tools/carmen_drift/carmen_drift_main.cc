@@ -3,7 +3,6 @@
 // plain FLASER log: first pose triple = the input's logged (reference) pose, second = the drifted odometry;
 // read it with `--odometry-source laser`.
 #include <cstdio>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,9 +12,10 @@
 #pragma GCC diagnostic pop
 
 #include "daemon/atomic_file_writer.h"
-#include "drivers/carmen/carmen_log_reader.h"
-#include "tools/carmen_drift/odometry_drift.h"
 #include "daemon/version/build_info.h"
+#include "drivers/carmen/carmen_log_reader.h"
+#include "tools/carmen_drift/drift_carmen_log.h"
+#include "tools/carmen_drift/odometry_drift.h"
 
 namespace {
 
@@ -65,28 +65,16 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wsdf-carmen-drift: %s\n", e.what());
     return 2;
   }
-  std::vector<std::optional<wsdf::Pose2D>> odometry;
-  for (const auto& scan : log.scans) odometry.push_back(scan.odometry_pose);
-  std::vector<bool> keep;
-  const auto drifted = wsdf::DriftOdometry(odometry, options, &keep);
-
+  const wsdf::DriftedCarmenLog drifted = wsdf::DriftCarmenLog(log, options);
   std::string text = "# wsdf-carmen-drift of " + input + "\n";
-  std::size_t written = 0, without_odometry = 0;
-  for (std::size_t i = 0; i < log.scans.size(); ++i) {
-    if (!keep[i]) continue;
-    if (!drifted[i].has_value()) {
-      ++without_odometry;  // a FLASER line needs an odometry triple: such scans are left out
-      continue;
-    }
-    AppendFlaser(log.scans[i], *drifted[i], &text);
-    ++written;
-  }
+  for (const wsdf::carmen::CarmenScan& scan : drifted.log.scans)
+    AppendFlaser(scan, *scan.odometry_pose, &text);
   std::string error;
   if (!wsdf::WriteFileAtomically(output, text, &error)) {
     std::fprintf(stderr, "wsdf-carmen-drift: %s\n", error.c_str());
     return 1;
   }
-  std::printf("wrote %s: %zu of %zu scans (%zu dropped, %zu without odometry)\n", output.c_str(), written,
-              log.scans.size(), log.scans.size() - written - without_odometry, without_odometry);
+  std::printf("wrote %s: %zu of %zu scans (%zu dropped, %zu without odometry)\n", output.c_str(),
+              drifted.log.scans.size(), log.scans.size(), drifted.dropped, drifted.without_odometry);
   return 0;
 }

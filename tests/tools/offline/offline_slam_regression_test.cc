@@ -15,7 +15,7 @@
 #include "core/evaluation/relations_metric.h"
 #include "daemon/files/relations_file.h"
 #include "drivers/carmen/carmen_log_reader.h"
-#include "tools/carmen_drift/odometry_drift.h"
+#include "tools/carmen_drift/drift_carmen_log.h"
 #include "tools/offline/slam_offline_runner.h"
 
 namespace wsdf {
@@ -90,7 +90,7 @@ TEST(CsailSlamPrefix, FalseLoopClosureDoesNotBendTheMap) {
 }
 
 // intel@V of bench/drifting_variants.txt (scale −2.5 %, heading bias −3°/m, noise, 10 % of the scans
-// dropped), built in memory from the same drift as wsdf-carmen-drift's. It skips the tool's text log
+// dropped), built in memory by wsdf-carmen-drift's own DriftCarmenLog. It skips the tool's text log
 // (ranges, poses and stamps printed to a few decimals), and that is enough to turn the close call of §9.16
 // the other way: this one ends at 0.164 m with σ_t 0.6 m or 0.5 m. The written log is checked by
 // OfflineCli.DriftingIntelVBelowHalfAMetre.
@@ -104,18 +104,10 @@ TEST(DriftingIntelSlam, IntelVEndsBelowHalfAMetre) {
   drift.noise_deg_per_m = 0.5;
   drift.drop_probability = 0.1;
   drift.seed = 301;
-  std::vector<std::optional<Pose2D>> odometry;
-  for (const carmen::CarmenScan& scan : corrected.scans) odometry.push_back(scan.odometry_pose);
-  std::vector<bool> keep;
-  const std::vector<std::optional<Pose2D>> drifted = DriftOdometry(odometry, drift, &keep);
-  carmen::CarmenLog log;
+  const carmen::CarmenLog log = DriftCarmenLog(corrected, drift).log;
   std::vector<StampedPose2D> reference;
-  for (std::size_t i = 0; i < corrected.scans.size(); ++i) {
-    if (!keep[i] || !drifted[i].has_value()) continue;
-    log.scans.push_back(corrected.scans[i]);
-    log.scans.back().odometry_pose = drifted[i];
-    reference.push_back({corrected.scans[i].ipc_timestamp_s, corrected.scans[i].logged_pose});
-  }
+  for (const carmen::CarmenScan& scan : log.scans)
+    reference.push_back({scan.ipc_timestamp_s, scan.logged_pose});
   ASSERT_GT(log.scans.size(), 800u);
   SlamOfflineRunner runner(SlamSystemOptions{}, log.scans.size(), 1);
   runner.Run(log, [](std::size_t, std::size_t, const FrontEndResult&) {});
