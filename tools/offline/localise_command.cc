@@ -57,13 +57,11 @@ void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* 
 }
 
 int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& log,
-                       const FrontEndOptions& configured, const LocalisationConfig& localisation,
+                       const SlamSystemOptions& configured, const LocalisationConfig& localisation,
                        std::size_t max_scans, const std::string& trajectory_path,
                        const std::string& summary_json, OutputSet* outputs) {
   const auto load_start = std::chrono::steady_clock::now();
-  SlamSystemOptions built;  // what --slam would have built with this configuration
-  built.front_end = configured;
-  const FrontEndOptions expected = SlamSystem::WithSubmaps(built);
+  const FrontEndOptions expected = SlamSystem::WithSubmaps(configured);  // what --slam would build
   SlamState map;
   std::string error;
   // `expected` as the base: what a file written before some option existed does not say is as built.

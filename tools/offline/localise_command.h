@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/front_end/front_end.h"
+#include "core/slam/slam_system.h"
 #include "daemon/files/output_set.h"
 #include "daemon/localisation_config.h"
 #include "drivers/carmen/carmen_log_reader.h"
@@ -33,9 +33,10 @@ void AddLocaliseOptions(CLI::App& app, CLI::Option* slam_flag, LocaliseCommand* 
 
 /// Loads the state file, localises the log against it (LocalisationOfflineRunner with the `localisation`
 /// options), stages the trajectory (TUM) and the summary JSON in `outputs`, commits them and prints the
-/// summary. Returns the exit status.
+/// summary. `configured` is what --slam would run (its submap settings included): a saved map of another
+/// shape is said so. Returns the exit status.
 int RunLocaliseCommand(const LocaliseCommand& command, const carmen::CarmenLog& log,
-                       const FrontEndOptions& configured, const LocalisationConfig& localisation,
+                       const SlamSystemOptions& configured, const LocalisationConfig& localisation,
                        std::size_t max_scans, const std::string& trajectory_path,
                        const std::string& summary_json, OutputSet* outputs);
 

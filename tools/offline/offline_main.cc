@@ -302,7 +302,7 @@ int main(int argc, char** argv) {
                                                &outputs);
   }
   if (localise.enabled()) {
-    return wsdf::RunLocaliseCommand(localise, log, options, localisation, max_scans, trajectory_path,
+    return wsdf::RunLocaliseCommand(localise, log, slam_options, localisation, max_scans, trajectory_path,
                                     summary_json, &outputs);
   }
   const auto on_scan =

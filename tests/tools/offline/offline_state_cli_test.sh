@@ -27,10 +27,25 @@ grep -q "saved state" "$tmp/out.txt" || fail "no 'saved state' line"
 cp "$tmp/map.wsdfstate" "$tmp/copy.wsdfstate"
 
 "$offline" "$log" --load-state "$tmp/map.wsdfstate" --localise --initial-pose-from-map --max-scans 200 \
-  --trajectory "$tmp/loc.tum" --summary-json "$tmp/loc.json" >"$tmp/out.txt"
+  --trajectory "$tmp/loc.tum" --summary-json "$tmp/loc.json" >"$tmp/out.txt" 2>"$tmp/loc-err.txt"
 [[ $(grep -vc '^#' "$tmp/loc.tum") -eq 200 ]] || fail "expected 200 localised poses"
 grep -q '"lost_episodes": 0' "$tmp/loc.json" || fail "lost on its own map: $(cat "$tmp/loc.json")"
 cmp -s "$tmp/map.wsdfstate" "$tmp/copy.wsdfstate" || fail "localisation changed the state file"
+
+grep -q "imposes its own shape" "$tmp/loc-err.txt" && fail "a shape message on the default map"
+
+# A map made with a configured submap shape: localising with the same configuration says nothing about its
+# shape; without it, the message names the submap option that differs.
+printf 'slam:\n  submap_max_path_length_m: 30.0\n' >"$tmp/shape.yaml"
+"$offline" "$log" --slam --config "$tmp/shape.yaml" --max-scans 100 --trajectory "$tmp/shape.tum" \
+  --map "$tmp/shape-map" --save-state "$tmp/shape.wsdfstate" >/dev/null
+"$offline" "$log" --config "$tmp/shape.yaml" --load-state "$tmp/shape.wsdfstate" --localise \
+  --initial-pose-from-map --max-scans 20 --trajectory "$tmp/shape-loc.tum" >/dev/null 2>"$tmp/err.txt"
+grep -q "imposes its own shape" "$tmp/err.txt" && fail "same configuration, yet: $(cat "$tmp/err.txt")"
+"$offline" "$log" --load-state "$tmp/shape.wsdfstate" --localise --initial-pose-from-map --max-scans 20 \
+  --trajectory "$tmp/shape-loc2.tum" >/dev/null 2>"$tmp/err.txt"
+grep -q "imposes its own shape (configured vs saved: front_end.submaps.max_path_length_m: 40 vs 30)" \
+  "$tmp/err.txt" || fail "no shape message for another submap shape: $(cat "$tmp/err.txt")"
 
 mkdir "$tmp/run"
 size=$(stat -c %s "$tmp/map.wsdfstate")
