@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -12,6 +13,8 @@
 #include <numbers>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -262,6 +265,29 @@ int main(int argc, char** argv) {
     for (const std::string& name : wsdf::MapFileNames(map_prefix)) output_paths.push_back(name);
   if (!summary_json.empty()) output_paths.push_back(summary_json);
   if (!save_state.empty()) output_paths.push_back(save_state);
+  // An output that names an input would replace it: `--config run.yaml --map run` writes run.yaml.
+  const std::vector<std::pair<const char*, std::string>> inputs{
+      {"LOG", log_path},
+      {"--pcap", pcap.pcap},
+      {"--candump", pcap.candump},
+      {"--can-map", pcap.can_map},
+      {"--daemon-config", pcap.daemon_config},
+      {"--config", config_path},
+      {"--load-state", localise.load_state},
+      {"--relocalise-vocabulary", localise.relocalise_vocabulary},
+      {"--state-vocabulary", state_vocabulary},
+      {"--loop-closure-vocabulary", loop_closure_vocabulary},
+      {"--relocalise-benchmark", relocalise_benchmark}};
+  for (const std::string& path : output_paths) {
+    for (const auto& [flag, input] : inputs) {
+      std::error_code ec;
+      if (!input.empty() && std::filesystem::equivalent(path, input, ec)) {
+        std::fprintf(stderr, "wsdf-offline: output %s is the %s input %s: refusing to overwrite it\n",
+                     path.c_str(), flag, input.c_str());
+        return 2;
+      }
+    }
+  }
   for (const std::string& path : output_paths) {
     if (!outputs.Add(path, &error)) {
       std::fprintf(stderr, "wsdf-offline: %s\n", error.c_str());

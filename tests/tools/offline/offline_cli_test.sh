@@ -74,4 +74,17 @@ mkdir "$tmp/run/m.png"
 expect 1 "^wsdf-offline: cannot write $tmp/run/m\.png: it is a directory$" \
   "$offline" "$data/carmen/mit-csail.clf" --max-scans 5 --trajectory "$tmp/run/t.tum" --map "$tmp/run/m"
 [[ $(ls -A "$tmp/run") == m.png ]] || fail "left behind in $tmp/run: $(ls -A "$tmp/run")"
+rmdir "$tmp/run/m.png"
+
+# An output that is an input is refused before anything is written: --map PREFIX writes PREFIX.yaml, which
+# here is the --config file (written with a relative path, found equal all the same).
+printf 'front_end:\n  use_odometry: true\n' >"$tmp/run/cfg.yaml"
+cp "$tmp/run/cfg.yaml" "$tmp/cfg-copy.yaml"
+expect 2 "^wsdf-offline: output .*cfg\.yaml is the --config input .*cfg\.yaml: refusing to overwrite it$" \
+  bash -c 'cd "$1" && "$2" "$3" --max-scans 5 --config cfg.yaml --trajectory t.tum --map "$1/cfg"' _ "$tmp/run" \
+  "$(realpath "$offline")" "$(realpath "$data/carmen/mit-csail.clf")"
+cmp -s "$tmp/run/cfg.yaml" "$tmp/cfg-copy.yaml" || fail "the --config file was changed"
+[[ $(ls -A "$tmp/run") == cfg.yaml ]] || fail "left behind in $tmp/run: $(ls -A "$tmp/run")"
+expect 2 "is the LOG input" "$offline" "$tmp/run/cfg.yaml" --trajectory "$tmp/run/cfg.yaml" --map "$tmp/run/m"
+cmp -s "$tmp/run/cfg.yaml" "$tmp/cfg-copy.yaml" || fail "the LOG file was changed"
 echo "offline CLI: all checks passed"
