@@ -3,7 +3,9 @@
 // plain FLASER log: first pose triple = the input's logged (reference) pose, second = the drifted odometry;
 // read it with `--odometry-source laser`.
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -51,6 +53,11 @@ int main(int argc, char** argv) {
   app.add_option("--drop", options.drop_probability, "probability of dropping each scan");
   app.add_option("--seed", options.seed, "random seed");
   CLI11_PARSE(app, argc, argv);
+  if (std::error_code ec; std::filesystem::equivalent(output, input, ec)) {
+    std::fprintf(stderr, "wsdf-carmen-drift: --out %s is the input log: refusing to overwrite it\n",
+                 output.c_str());
+    return 2;
+  }
   if (const std::string error = options.Validate(); !error.empty()) {
     std::fprintf(stderr, "wsdf-carmen-drift: %s\n", error.c_str());
     return 2;
