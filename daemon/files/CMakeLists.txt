@@ -4,6 +4,7 @@ target_sources(wsdf_daemon_lib PRIVATE
   evaluation_report.cc
   map_name.cc
   output_set.cc
+  overwritten_input.cc
   relations_file.cc
   text_file_error.cc
   text_file_lines.cc

@@ -3,9 +3,7 @@
 // plain FLASER log: first pose triple = the input's logged (reference) pose, second = the drifted odometry;
 // read it with `--odometry-source laser`.
 #include <cstdio>
-#include <filesystem>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -14,6 +12,7 @@
 #pragma GCC diagnostic pop
 
 #include "daemon/atomic_file_writer.h"
+#include "daemon/files/overwritten_input.h"
 #include "daemon/version/build_info.h"
 #include "drivers/carmen/carmen_log_reader.h"
 #include "tools/carmen_drift/drift_carmen_log.h"
@@ -53,7 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--drop", options.drop_probability, "probability of dropping each scan");
   app.add_option("--seed", options.seed, "random seed");
   CLI11_PARSE(app, argc, argv);
-  if (std::error_code ec; std::filesystem::equivalent(output, input, ec)) {
+  if (const wsdf::NamedInput log_input{"LOG", input}; wsdf::OverwrittenInput(output, {&log_input, 1})) {
     std::fprintf(stderr, "wsdf-carmen-drift: --out %s is the input log: refusing to overwrite it\n",
                  output.c_str());
     return 2;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -13,7 +12,6 @@
 #include <numbers>
 #include <string>
 #include <thread>
-#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -22,6 +20,7 @@
 #include "core/localisation/saved_submap_appearance.h"
 #include "core/relocalisation/bow_loop_closure_proposer.h"
 #include "daemon/files/output_set.h"
+#include "daemon/files/overwritten_input.h"
 #include "daemon/files/tum_trajectory_file.h"
 #include "daemon/files/vocabulary_file.h"
 #include "daemon/map_writer.h"
@@ -266,26 +265,22 @@ int main(int argc, char** argv) {
   if (!summary_json.empty()) output_paths.push_back(summary_json);
   if (!save_state.empty()) output_paths.push_back(save_state);
   // An output that names an input would replace it: `--config run.yaml --map run` writes run.yaml.
-  const std::vector<std::pair<const char*, std::string>> inputs{
-      {"LOG", log_path},
-      {"--pcap", pcap.pcap},
-      {"--candump", pcap.candump},
-      {"--can-map", pcap.can_map},
-      {"--daemon-config", pcap.daemon_config},
-      {"--config", config_path},
-      {"--load-state", localise.load_state},
-      {"--relocalise-vocabulary", localise.relocalise_vocabulary},
-      {"--state-vocabulary", state_vocabulary},
-      {"--loop-closure-vocabulary", loop_closure_vocabulary},
-      {"--relocalise-benchmark", relocalise_benchmark}};
+  const std::vector<wsdf::NamedInput> inputs{{"LOG", log_path},
+                                             {"--pcap", pcap.pcap},
+                                             {"--candump", pcap.candump},
+                                             {"--can-map", pcap.can_map},
+                                             {"--daemon-config", pcap.daemon_config},
+                                             {"--config", config_path},
+                                             {"--load-state", localise.load_state},
+                                             {"--relocalise-vocabulary", localise.relocalise_vocabulary},
+                                             {"--state-vocabulary", state_vocabulary},
+                                             {"--loop-closure-vocabulary", loop_closure_vocabulary},
+                                             {"--relocalise-benchmark", relocalise_benchmark}};
   for (const std::string& path : output_paths) {
-    for (const auto& [flag, input] : inputs) {
-      std::error_code ec;
-      if (!input.empty() && std::filesystem::equivalent(path, input, ec)) {
-        std::fprintf(stderr, "wsdf-offline: output %s is the %s input %s: refusing to overwrite it\n",
-                     path.c_str(), flag, input.c_str());
-        return 2;
-      }
+    if (const wsdf::NamedInput* input = wsdf::OverwrittenInput(path, inputs)) {
+      std::fprintf(stderr, "wsdf-offline: output %s is the %s input %s: refusing to overwrite it\n",
+                   path.c_str(), input->option.c_str(), input->path.c_str());
+      return 2;
     }
   }
   for (const std::string& path : output_paths) {
